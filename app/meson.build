@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Each subcommand lives in its own file, tool-<name>.c, and adds itself below.
+tool_sources = files(
+  'portolan-tool.c',
+  'tool-common.c',
+  'tool-validate.c',
+)
+# subcommands
+
+portolan_tool = executable('portolan-tool', tool_sources,
+  dependencies: [portolan_dep],
+  install: true,
+)
