@@ -49,5 +49,8 @@ configure_file(output: 'config.h', configuration: conf)
 config_inc = include_directories('.')
 
 subdir('core')
+if epoxy_dep.found() and egl_dep.found()
+  subdir('core/render')
+endif
 subdir('app')
 subdir('tests')

@@ -6,6 +6,9 @@ tool_sources = files(
   'tool-validate.c',
 )
 # subcommands
+tool_sources += files('tool-generate.c')
+tool_sources += files('tool-verify.c', 'tool-bench.c')
+tool_sources += files('tool-stats.c')
 
 portolan_tool = executable('portolan-tool', tool_sources,
   dependencies: [portolan_dep],

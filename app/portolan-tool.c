@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <locale.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "tool-common.h"
@@ -11,9 +12,13 @@
 static const ToolCommand commands[] = {
   { "validate", "Check a scene file; exit 1 with the error on a bad one", tool_validate },
   /* generate: building generators */
+  { "generate", "Generate a building (department or grid) and the department's tour", tool_generate },
   /* stats: scene and model counts */
+  { "stats", "Counts, triangles by part and per cell, load and build times", tool_stats },
   /* verify: culling correctness */
+  { "verify", "Check every culler against the exact reference; exit 1 on a false negative", tool_verify },
   /* bench: culling and rendering benchmarks */
+  { "bench", "Culling benchmarks along a path (--no-render) and on growing grids (--scaling)", tool_bench },
 };
 
 static void

@@ -9,12 +9,19 @@ core_sources = files(
   'pl-catalog.c',
 )
 # catalog meshes
-core_sources += files('pl-furniture.c')
+core_sources += files('pl-mesh-sweep.c', 'pl-furniture.c', 'pl-furniture-office.c', 'pl-furniture-home.c', 'pl-furniture-fixtures.c')
 # scene I/O and validation
+core_sources += files('pl-scene-io.c', 'pl-scene-write.c', 'pl-scene-validate.c', 'pl-json-locate.c')
 # model building
+core_sources += files('pl-model.c', 'pl-model-walls.c')
 # generators
+core_sources += files('pl-generate.c', 'pl-generate-department.c', 'pl-generate-grid.c', 'pl-generate-furnish.c', 'pl-generate-recipes.c', 'pl-tour.c', 'pl-scene-index.c')
 # culling
+core_sources += files('pl-wedge.c', 'pl-vfc.c', 'pl-dv.c', 'pl-dv-trace.c', 'pl-cull.c')
 # pvs and references
+core_sources += files('pl-pvs.c', 'pl-pvs-stab.c', 'pl-reference.c', 'pl-reference-sweep.c')
+# editing: undoable commands, gravity placement, cutting openings
+core_sources += files('pl-command.c', 'pl-placement.c', 'pl-edit-opening.c', 'pl-walk.c')
 
 core_deps = [glib_dep, gio_dep, cjson_dep, m_dep, thread_dep]
 core_inc = include_directories('.')

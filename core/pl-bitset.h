@@ -35,5 +35,23 @@ static inline guint pl_bitset_count (const PlBitset *b)
   return n;
 }
 static inline gsize pl_bitset_bytes (const PlBitset *b) { return pl_bitset_words_for (b->n_bits) * sizeof (guint64); }
+/* The first set bit at index >= from, or n_bits when there is none:
+ * for (guint i = pl_bitset_next_set (b, 0); i < b->n_bits; i = pl_bitset_next_set (b, i + 1)). */
+static inline guint pl_bitset_next_set (const PlBitset *b, guint from)
+{
+  if (from >= b->n_bits)
+    return b->n_bits;
+  guint w = from >> 6;
+  guint64 word = b->words[w] & (~G_GUINT64_CONSTANT (0) << (from & 63));
+  guint nw = pl_bitset_words_for (b->n_bits);
+  while (word == 0)
+    {
+      if (++w >= nw)
+        return b->n_bits;
+      word = b->words[w];
+    }
+  guint i = (w << 6) + (guint) __builtin_ctzll (word);
+  return i < b->n_bits ? i : b->n_bits;
+}
 
 G_END_DECLS

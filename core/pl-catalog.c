@@ -65,6 +65,7 @@ pl_catalog_get (const PlCatalog *c, guint type)
 gboolean
 pl_catalog_lookup (const PlCatalog *c, const char *name, guint *type)
 {
+  g_return_val_if_fail (c != NULL && name != NULL, FALSE);
   for (guint i = 0; i < c->n_types; i++)
     if (strcmp (c->types[i].name, name) == 0)
       {

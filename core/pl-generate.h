@@ -18,6 +18,7 @@ typedef struct {
   guint64     seed;     /* default 1 */
   guint       cells;    /* grid: approximate number of cells (0: preset default) */
   guint       objects;  /* grid: approximate number of objects (0: about 10 per room) */
+  guint       storeys;  /* grid: number of storeys joined by stairs (0: 1) */
 } PlGenerateOptions;
 
 PlScene *pl_generate      (const PlGenerateOptions *options, PlCatalog *catalog, GError **error);

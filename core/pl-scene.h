@@ -223,6 +223,10 @@ void       pl_path_add_key           (PlPath *path, double t, PlVec3 eye, double
 /* The camera at frame i of path->frames (i clamped), interpolated linearly
  * between key frames (yaw along the shorter arc). */
 void       pl_path_sample            (const PlPath *path, guint frame, PlVec3 *eye, double *yaw, double *pitch);
+/* Checks the path rules of docs/scene-format.md (fov in (0, pi), frames >= 1,
+ * at least one key, strictly increasing key times, finite values). Messages
+ * start with the path relative to the path object ("keys[3].t: ..."). */
+gboolean   pl_path_validate          (const PlPath *path, GError **error);
 G_DEFINE_AUTOPTR_CLEANUP_FUNC (PlPath, pl_path_free)
 
 G_END_DECLS

@@ -12,11 +12,19 @@ core_tests = [
   'geom',
 ]
 # scene I/O tests
+core_tests += ['scene-io', 'validate']
+subdir('fuzz')
 # catalog tests
+core_tests += ['mesh', 'catalog']
 # model tests
+core_tests += ['model']
 # generator tests
 # culling tests
+core_tests += ['wedge', 'vfc', 'dv']
 # pvs and reference tests
+core_tests += ['pvs', 'reference', 'conservative']
+# editing tests: commands and undo, placement, cutting openings
+core_tests += ['command', 'placement', 'edit-opening']
 
 foreach t : core_tests
   exe = executable('test-' + t, 'test-' + t + '.c',
@@ -25,3 +33,14 @@ foreach t : core_tests
   test(t, exe, env: test_env, protocol: 'tap', args: ['--tap'], suite: 'core',
        timeout: 300)
 endforeach
+# render tests
+render_tests = ['render', 'id-pass', 'pixel-tour']
+if is_variable('portolan_render_dep')
+  foreach t : render_tests
+    exe = executable('test-' + t, 'test-' + t + '.c',
+      dependencies: [portolan_render_dep],
+    )
+    test(t, exe, env: test_env, protocol: 'tap', args: ['--tap'], suite: 'render',
+         timeout: 300)
+  endforeach
+endif

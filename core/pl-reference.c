@@ -1,0 +1,596 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* pl-reference.c: queries against the visibility region of a view, the
+ * truly visible sets, and the comparison of a culler's set with them (see
+ * pl-reference.h for the definitions and the one tolerance). */
+#define G_LOG_DOMAIN "pl-reference"
+#include "config.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "pl-reference-private.h"
+#include "pl-pvs-private.h"
+#include "pl-geom.h"
+
+PlReference *
+pl_reference_new (const PlScene *scene, const PlModel *model)
+{
+  g_return_val_if_fail (scene != NULL && model != NULL, NULL);
+  PlReference *ref = g_new0 (PlReference, 1);
+  ref->scene = scene;
+  ref->model = model;
+  pl_bitset_init (&ref->poly_bits, pl_model_n_triangles (model));
+  pl_bitset_init (&ref->poly_objects, scene->objects.n);
+  return ref;
+}
+
+void
+pl_reference_free (PlReference *ref)
+{
+  if (ref == NULL)
+    return;
+  for (guint i = 0; i < ref->n_storeys; i++)
+    PL_ARRAY_CLEAR (ref->storeys[i].segs);
+  g_free (ref->storeys);
+  g_free (ref->object_hull);
+  g_free (ref->object_hull_start);
+  PL_ARRAY_CLEAR (ref->vsegs);
+  PL_ARRAY_CLEAR (ref->events);
+  PL_ARRAY_CLEAR (ref->active);
+  PL_ARRAY_CLEAR (ref->pieces);
+  PL_ARRAY_CLEAR (ref->tmp);
+  pl_bitset_clear (&ref->poly_bits);
+  pl_bitset_clear (&ref->poly_objects);
+  g_free (ref);
+}
+
+double
+pl_reference_eps (const PlReference *ref)
+{
+  _pl_reference_prepare ((PlReference *) ref);
+  return ref->eps_geom;
+}
+
+void
+pl_reference_result_init (PlReferenceResult *r, const PlScene *scene, const PlModel *model)
+{
+  memset (r, 0, sizeof *r);
+  pl_bitset_init (&r->cells, scene->cells.n);
+  pl_bitset_init (&r->objects, scene->objects.n);
+  pl_bitset_init (&r->doors, scene->openings.n);
+  pl_bitset_init (&r->triangle_bits, pl_model_n_triangles (model));
+}
+
+void
+pl_reference_result_clear (PlReferenceResult *r)
+{
+  pl_bitset_clear (&r->cells);
+  pl_bitset_clear (&r->objects);
+  pl_bitset_clear (&r->doors);
+  pl_bitset_clear (&r->triangle_bits);
+  PL_ARRAY_CLEAR (r->triangles);
+}
+
+gboolean
+pl_reference_piece (const PlReference *ref, guint i, PlVec2 *v, guint *n, guint *storey)
+{
+  if (i >= ref->pieces.n)
+    return FALSE;
+  const RefPiece *p = &ref->pieces.v[i];
+  for (guint k = 0; k < p->n; k++)
+    v[k] = pl_vec2_add (p->v[k], ref->eye);
+  *n = p->n;
+  *storey = p->storey;
+  return TRUE;
+}
+
+/* Object hulls: the convex hull of each object's projected mesh, built from
+ * the catalog mesh (local, small coordinates) and the object's transform in
+ * double precision, so that it does not inherit the model's float rounding
+ * far from the origin. Same transform as pl_mesh_append_transformed(). */
+#include "pl-catalog.h"
+
+static void
+prepare_hulls (PlReference *ref)
+{
+  const PlScene *s = ref->scene;
+  guint n = MIN (ref->model->n_objects, s->objects.n);
+  guint n_types = pl_catalog_n_types (s->catalog);
+  g_free (ref->object_hull);
+  g_free (ref->object_hull_start);
+  ref->object_hull_start = g_new0 (guint, n + 1);
+  /* Local hull per type. */
+  guint *tstart = g_new0 (guint, n_types + 1);
+  PL_ARRAY (PlVec2) local = { 0 };
+  PL_ARRAY (PlVec2) pts = { 0 };
+  for (guint t = 0; t < n_types; t++)
+    {
+      const PlMesh *mesh = &pl_catalog_get (s->catalog, t)->mesh;
+      pts.n = 0;
+      for (guint k = 0; k < mesh->vertices.n; k++)
+        PL_ARRAY_APPEND (pts, pl_vec2 (mesh->vertices.v[k].position[0], mesh->vertices.v[k].position[1]));
+      local.v = pl_array_reserve (local.v, &local.cap, local.n + 2 * pts.n + 1, sizeof (PlVec2));
+      local.n += _pl_convex_hull (pts.v, pts.n, local.v + local.n);
+      tstart[t + 1] = local.n;
+    }
+  PL_ARRAY (PlVec2) all = { 0 };
+  for (guint o = 0; o < n; o++)
+    {
+      const PlObject *ob = &s->objects.v[o];
+      pts.n = 0;
+      if (ob->type < n_types)
+        {
+          double c = cos (ob->yaw), sn = sin (ob->yaw);
+          for (guint k = tstart[ob->type]; k < tstart[ob->type + 1]; k++)
+            {
+              double x = local.v[k].x * ob->scale.x, y = local.v[k].y * ob->scale.y;
+              PL_ARRAY_APPEND (pts, pl_vec2 (ob->position.x + x * c - y * sn, ob->position.y + x * sn + y * c));
+            }
+        }
+      all.v = pl_array_reserve (all.v, &all.cap, all.n + 2 * pts.n + 1, sizeof (PlVec2));
+      all.n += _pl_convex_hull (pts.v, pts.n, all.v + all.n);
+      ref->object_hull_start[o + 1] = all.n;
+    }
+  ref->object_hull = all.v;
+  g_free (tstart);
+  PL_ARRAY_CLEAR (local);
+  PL_ARRAY_CLEAR (pts);
+}
+
+/* ---- queries ---- */
+
+/* TRUE when the convex polygon q[0..nq) (eye-relative, any size >= 1,
+ * possibly degenerate) comes within eps of the convex piece. */
+static gboolean
+clip_meets (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, double eps)
+{
+  guint cap = nq + 8;
+  ref->tmp.v = pl_array_reserve (ref->tmp.v, &ref->tmp.cap, 2 * cap, sizeof (PlVec2));
+  PlVec2 *a = ref->tmp.v, *b = ref->tmp.v + cap;
+  memcpy (a, q, nq * sizeof *q);
+  guint n = nq;
+  for (guint k = 0; k < piece->n && n > 0; k++)
+    {
+      PlVec2 p0 = piece->v[k], e = pl_vec2_sub (piece->v[(k + 1) % piece->n], p0);
+      double len = sqrt (pl_vec2_dot (e, e));
+      if (!(len > 0))
+        continue;
+      /* Near side of a stair layer (edge 3 of a quadrilateral): the rays go on
+       * over the other storey from where they enter, exclusive, so a shape
+       * must reach eps past the entry line; everything else gets eps of
+       * slack towards visible. */
+      double slack = (piece->n == 4 && k == 3 ? -eps : eps) * len;
+      guint m = 0;
+      for (guint i = 0; i < n; i++)
+        {
+          PlVec2 c = a[i], d = a[(i + 1) % n];
+          double sc = pl_vec2_cross (e, pl_vec2_sub (c, p0)) + slack;
+          double sd = pl_vec2_cross (e, pl_vec2_sub (d, p0)) + slack;
+          if (sc >= 0)
+            b[m++] = c;
+          if ((sc >= 0) != (sd >= 0) && n > 1)
+            b[m++] = pl_vec2_lerp (c, d, sc / (sc - sd));
+        }
+      PlVec2 *t = a;
+      a = b, b = t;
+      n = m;
+    }
+  return n > 0;
+}
+
+/* The pieces of layer li whose angular range may overlap [lo, hi]. */
+static void
+layer_range (const PlReference *ref, guint li, double lo, double hi, guint *first, guint *last)
+{
+  guint a = ref->layer_first[li], b = ref->layer_first[li + 1];
+  /* First piece with a1 >= lo. */
+  while (a < b)
+    {
+      guint mid = (a + b) / 2;
+      if (ref->pieces.v[mid].a1 < lo)
+        a = mid + 1;
+      else
+        b = mid;
+    }
+  *first = a;
+  b = ref->layer_first[li + 1];
+  while (b > a && ref->pieces.v[b - 1].a0 > hi)
+    b--;
+  *last = b;
+}
+
+typedef struct {
+  PlVec2 *q;
+  guint   n;
+  double  lo, hi;     /* widened angular range */
+  gboolean wrap;      /* test every piece */
+  double  rmax;
+} Query;
+
+static void
+query_init (PlReference *ref, const PlVec2 *p, guint n, double eps, PlVec2 *q, Query *out)
+{
+  out->q = q;
+  out->n = n;
+  out->wrap = FALSE;
+  out->rmax = 0;
+  double rmin = G_MAXDOUBLE, lo = G_MAXDOUBLE, hi = -G_MAXDOUBLE;
+  double a_first = 0;
+  for (guint i = 0; i < n; i++)
+    {
+      q[i] = pl_vec2_sub (p[i], ref->eye);
+      double r = sqrt (pl_vec2_dot (q[i], q[i]));
+      rmin = MIN (rmin, r);
+      out->rmax = MAX (out->rmax, r);
+      double a = _pl_reference_angle (ref, q[i]);
+      if (i == 0)
+        a_first = a;
+      /* Unwrap relative to the first vertex: a convex shape not around the
+       * eye spans less than pi. */
+      double d = remainder (a - a_first, 2 * G_PI);
+      lo = MIN (lo, a_first + d);
+      hi = MAX (hi, a_first + d);
+    }
+  if (!(rmin > 4 * eps) || hi - lo >= G_PI - 1e-6 || n == 0)
+    {
+      out->wrap = TRUE;
+      return;
+    }
+  double widen = 1e-7 + 4 * eps / rmin;
+  out->lo = lo - widen;
+  out->hi = hi + widen;
+}
+
+static gboolean
+query_layer (PlReference *ref, const Query *qu, guint li, double eps)
+{
+  guint f, l;
+  if (qu->wrap)
+    {
+      f = ref->layer_first[li], l = ref->layer_first[li + 1];
+      for (guint k = f; k < l; k++)
+        if (clip_meets (ref, qu->q, qu->n, &ref->pieces.v[k], eps))
+          return TRUE;
+      return FALSE;
+    }
+  /* The range may sit on either side of the sweep's angle origin. */
+  for (int shift = -1; shift <= 1; shift++)
+    {
+      double lo = qu->lo + shift * 2 * G_PI, hi = qu->hi + shift * 2 * G_PI;
+      layer_range (ref, li, lo, hi, &f, &l);
+      for (guint k = f; k < l; k++)
+        if (clip_meets (ref, qu->q, qu->n, &ref->pieces.v[k], eps))
+          return TRUE;
+    }
+  return FALSE;
+}
+
+/* TRUE when the convex polygon p[0..n) of `storey` meets the region within eps. */
+static gboolean
+meets_storey (PlReference *ref, const PlVec2 *p, guint n, guint storey, double eps)
+{
+  PlVec2 stack_q[32];
+  PlVec2 *q = n <= G_N_ELEMENTS (stack_q) ? stack_q : g_new (PlVec2, n);
+  Query qu;
+  query_init (ref, p, n, eps, q, &qu);
+  gboolean hit = FALSE;
+  for (guint li = 0; li < ref->n_layers && !hit; li++)
+    if (ref->layers[li].storey == storey)
+      hit = query_layer (ref, &qu, li, eps);
+  if (q != stack_q)
+    g_free (q);
+  return hit;
+}
+
+/* TRUE when the convex polygon p lies wholly inside the eye storey's first
+ * layer (then every triangle inside it meets the region). */
+static gboolean
+inside_first_layer (PlReference *ref, const PlVec2 *p, guint n, double eps)
+{
+  if (ref->n_layers == 0 || n == 0 || n > 32)
+    return FALSE;
+  if (!ref->wedge.full)
+    for (guint i = 0; i < n; i++)
+      if (pl_orient2d (ref->eye, ref->wedge.right_pt, p[i]) < 0 ||
+          pl_orient2d (ref->eye, ref->wedge.left_pt, p[i]) > 0)
+        return FALSE;
+  PlVec2 q[32];
+  Query qu;
+  query_init (ref, p, n, eps, q, &qu);
+  if (qu.wrap)
+    return FALSE;
+  gboolean any = FALSE;
+  for (int shift = -1; shift <= 1; shift++)
+    {
+      guint f, l;
+      layer_range (ref, 0, qu.lo + shift * 2 * G_PI, qu.hi + shift * 2 * G_PI, &f, &l);
+      for (guint k = f; k < l; k++)
+        {
+          if (!(qu.rmax < ref->pieces.v[k].far_min - eps))
+            return FALSE;
+          any = TRUE;
+        }
+    }
+  return any;
+}
+
+static void
+tri_points (const PlModel *m, guint t, PlVec2 *p, PlVec3 *v0)
+{
+  for (guint k = 0; k < 3; k++)
+    {
+      const float *pos = m->mesh.vertices.v[m->mesh.indices.v[3 * t + k]].position;
+      p[k] = pl_vec2 (pos[0], pos[1]);
+      if (k == 0)
+        *v0 = pl_vec3 (pos[0], pos[1], pos[2]);
+    }
+}
+
+/* The eye is not strictly behind the triangle's plane (within eps_tri). */
+static gboolean
+tri_faces_eye (const PlReference *ref, guint t, PlVec3 v0)
+{
+  const float *n = &ref->model->tri_normals[3 * t];
+  PlVec3 d = pl_vec3_sub (ref->eye3, v0);
+  return n[0] * d.x + n[1] * d.y + n[2] * d.z >= -ref->eps_tri;
+}
+
+static void
+add_triangles (PlReference *ref, PlRange r, guint storey, gboolean inside, PlReferenceResult *out)
+{
+  for (guint t = r.first; t < r.first + r.count; t++)
+    {
+      PlVec2 p[3];
+      PlVec3 v0;
+      tri_points (ref->model, t, p, &v0);
+      if (!tri_faces_eye (ref, t, v0))
+        continue;
+      if (!inside && !meets_storey (ref, p, 3, storey, ref->eps_tri))
+        continue;
+      pl_bitset_set (&out->triangle_bits, t);
+      PL_ARRAY_APPEND (out->triangles, t);
+    }
+}
+
+static gboolean
+storey_in_view (const PlReference *ref, guint storey)
+{
+  for (guint li = 0; li < ref->n_layers; li++)
+    if (ref->layers[li].storey == storey)
+      return TRUE;
+  return FALSE;
+}
+
+void
+pl_reference_run (PlReference *ref, const PlView *view, PlReferenceResult *out)
+{
+  const PlScene *s = ref->scene;
+  const PlModel *m = ref->model;
+  gboolean was_ready = ref->ready && ref->revision == s->revision;
+  _pl_reference_prepare (ref);
+  if (!was_ready || ref->object_hull_start == NULL)
+    prepare_hulls (ref);
+  ref->eye3 = view->eye;
+  ref->eye = pl_vec2 (view->eye.x, view->eye.y);
+  pl_wedge_from_view (view, &ref->wedge);
+  _pl_reference_sweep (ref, view->storey);
+
+  pl_bitset_reset (&out->cells);
+  pl_bitset_reset (&out->objects);
+  pl_bitset_reset (&out->doors);
+  pl_bitset_reset (&out->triangle_bits);
+  out->triangles.n = 0;
+  out->n_objects = 0;
+  out->n_pieces = ref->pieces.n;
+
+  guint n_cells = MIN (s->cells.n, m->n_cells);
+  for (guint c = 0; c < n_cells; c++)
+    {
+      const PlCell *cell = &s->cells.v[c];
+      if (!storey_in_view (ref, cell->storey))
+        continue;
+      if (meets_storey (ref, cell->polygon.v, cell->polygon.n, cell->storey, ref->eps_geom))
+        pl_bitset_set (&out->cells, c);
+      else if (!meets_storey (ref, cell->polygon.v, cell->polygon.n, cell->storey, ref->eps_tri))
+        continue;
+      add_triangles (ref, m->cell_tris[c], cell->storey, FALSE, out);
+    }
+
+  guint n_open = MIN (s->openings.n, m->n_openings);
+  PL_ARRAY (PlVec2) pts = { 0 };
+  PL_ARRAY (PlVec2) hull = { 0 };
+  for (guint i = 0; i < n_open; i++)
+    {
+      PlRange vr = m->door_verts[i];
+      const PlOpening *op = &s->openings.v[i];
+      if (m->door_tris[i].count == 0 || vr.count == 0 || op->wall >= s->walls.n)
+        continue;
+      guint storey = s->walls.v[op->wall].storey;
+      if (!storey_in_view (ref, storey))
+        continue;
+      pts.n = 0;
+      for (guint k = 0; k < vr.count; k++)
+        {
+          const float *pos = m->mesh.vertices.v[vr.first + k].position;
+          PL_ARRAY_APPEND (pts, pl_vec2 (pos[0], pos[1]));
+        }
+      hull.v = pl_array_reserve (hull.v, &hull.cap, 2 * pts.n + 1, sizeof (PlVec2));
+      guint nh = _pl_convex_hull (pts.v, pts.n, hull.v);
+      if (!meets_storey (ref, hull.v, nh, storey, ref->eps_tri))
+        continue;
+      pl_bitset_set (&out->doors, i);
+      add_triangles (ref, m->door_tris[i], storey, FALSE, out);
+    }
+  PL_ARRAY_CLEAR (pts);
+  PL_ARRAY_CLEAR (hull);
+
+  guint n_obj = MIN (s->objects.n, m->n_objects);
+  PlWedge *w = &ref->wedge;
+  for (guint o = 0; o < n_obj; o++)
+    {
+      const PlObject *ob = &s->objects.v[o];
+      if (!storey_in_view (ref, ob->storey))
+        continue;
+      /* Cheap rejection: nothing outside the wedge is visible. The box is
+       * grown by eps_tri so float vertices just outside it still count. */
+      PlBox2 box = { { ob->box.min.x - ref->eps_tri, ob->box.min.y - ref->eps_tri },
+                     { ob->box.max.x + ref->eps_tri, ob->box.max.y + ref->eps_tri } };
+      const PlVec2 *h = ref->object_hull + ref->object_hull_start[o];
+      guint nh = ref->object_hull_start[o + 1] - ref->object_hull_start[o];
+      PlBox2 hb = pl_box2_empty ();
+      for (guint k = 0; k < nh; k++)
+        pl_box2_add (&hb, h[k]);
+      hb.min.x -= ref->eps_tri, hb.min.y -= ref->eps_tri, hb.max.x += ref->eps_tri, hb.max.y += ref->eps_tri;
+      if (nh == 0 || (!w->full && !pl_wedge_meets_box (w, &hb) && !pl_wedge_meets_box (w, &box)))
+        continue;
+      if (!meets_storey (ref, h, nh, ob->storey, ref->eps_geom))
+        continue;
+      pl_bitset_set (&out->objects, o);
+      out->n_objects++;
+      gboolean inside = ob->storey == view->storey && inside_first_layer (ref, h, nh, ref->eps_tri);
+      add_triangles (ref, m->object_tris[o], ob->storey, inside, out);
+    }
+}
+
+/* ---- comparison ---- */
+
+void
+pl_reference_check (PlReference *ref, const PlReferenceResult *truth, const PlVisibleSet *set,
+                    PlReferenceCheck *out)
+{
+  const PlModel *m = ref->model;
+  guint n_tris = pl_model_n_triangles (m);
+  memset (out, 0, sizeof *out);
+  out->first_fn_object = out->first_fn_triangle = -1;
+  pl_bitset_reset (&ref->poly_objects);
+  if (set->polygon_level)
+    for (guint k = 0; k < set->polygons.n; k++)
+      {
+        guint t = set->polygons.v[k];
+        if (t >= n_tris)
+          continue;
+        pl_bitset_set (&ref->poly_bits, t);
+        if (m->owners[t].kind == PL_OWNER_OBJECT && m->owners[t].index < ref->poly_objects.n_bits)
+          pl_bitset_set (&ref->poly_objects, m->owners[t].index);
+      }
+  guint n_obj = MIN (m->n_objects, set->objects.n_bits);
+  for (guint o = 0; o < n_obj; o++)
+    {
+      if (pl_bitset_get (&set->objects, o))
+        {
+          out->drawn_objects++;
+          out->drawn_triangles += m->object_tris[o].count;
+        }
+      else if (o < ref->poly_objects.n_bits && pl_bitset_get (&ref->poly_objects, o))
+        out->drawn_objects++;
+    }
+  if (set->polygon_level)
+    out->drawn_triangles += set->polygons.n;
+  else
+    {
+      for (guint c = 0; c < MIN (m->n_cells, set->cells.n_bits); c++)
+        if (pl_bitset_get (&set->cells, c))
+          out->drawn_triangles += m->cell_tris[c].count;
+      for (guint i = 0; i < MIN (m->n_openings, set->doors.n_bits); i++)
+        if (pl_bitset_get (&set->doors, i))
+          out->drawn_triangles += m->door_tris[i].count;
+    }
+
+  out->visible_objects = truth->n_objects;
+  out->visible_triangles = truth->triangles.n;
+  for (guint o = 0; o < truth->objects.n_bits; o++)
+    if (pl_bitset_get (&truth->objects, o) && !pl_reference_set_draws_object (ref, set, o))
+      {
+        if (out->fn_objects++ == 0)
+          out->first_fn_object = (gint) o;
+      }
+  for (guint k = 0; k < truth->triangles.n; k++)
+    {
+      guint t = truth->triangles.v[k];
+      PlTriOwner ow = m->owners[t];
+      gboolean drawn = set->polygon_level && pl_bitset_get (&ref->poly_bits, t);
+      if (!drawn && ow.kind == PL_OWNER_OBJECT)
+        drawn = ow.index < set->objects.n_bits && pl_bitset_get (&set->objects, ow.index);
+      else if (!drawn && !set->polygon_level && ow.kind == PL_OWNER_CELL)
+        drawn = ow.index < set->cells.n_bits && pl_bitset_get (&set->cells, ow.index);
+      else if (!drawn && !set->polygon_level && ow.kind == PL_OWNER_DOOR)
+        drawn = ow.index < set->doors.n_bits && pl_bitset_get (&set->doors, ow.index);
+      if (!drawn && out->fn_triangles++ == 0)
+        out->first_fn_triangle = (gint) t;
+    }
+  if (set->polygon_level)
+    for (guint k = 0; k < set->polygons.n; k++)
+      if (set->polygons.v[k] < n_tris)
+        pl_bitset_unset (&ref->poly_bits, set->polygons.v[k]);
+}
+
+gboolean
+pl_reference_set_draws_object (const PlReference *ref, const PlVisibleSet *set, guint o)
+{
+  if (o < set->objects.n_bits && pl_bitset_get (&set->objects, o))
+    return TRUE;
+  return set->polygon_level && o < ref->poly_objects.n_bits && pl_bitset_get (&ref->poly_objects, o);
+}
+
+/* ---- views ---- */
+
+void
+pl_reference_random_view (const PlScene *scene, GRand *rand, PlView *out)
+{
+  g_return_if_fail (scene->cells.n > 0);
+  const PlCell *c = &scene->cells.v[g_rand_int_range (rand, 0, (gint32) scene->cells.n)];
+  /* Uniform in a convex polygon: pick a fan triangle by area, then a point in it. */
+  double total = 0;
+  for (guint k = 1; k + 1 < c->polygon.n; k++)
+    total += fabs (pl_vec2_cross (pl_vec2_sub (c->polygon.v[k], c->polygon.v[0]),
+                                  pl_vec2_sub (c->polygon.v[k + 1], c->polygon.v[0])));
+  double pick = g_rand_double (rand) * total;
+  guint k = 1;
+  for (; k + 2 < c->polygon.n; k++)
+    {
+      double a = fabs (pl_vec2_cross (pl_vec2_sub (c->polygon.v[k], c->polygon.v[0]),
+                                      pl_vec2_sub (c->polygon.v[k + 1], c->polygon.v[0])));
+      if (pick < a)
+        break;
+      pick -= a;
+    }
+  double u = g_rand_double (rand), v = g_rand_double (rand);
+  if (u + v > 1)
+    u = 1 - u, v = 1 - v;
+  PlVec2 p0 = c->polygon.v[0];
+  PlVec2 p1 = c->polygon.n > 1 ? c->polygon.v[MIN (k, c->polygon.n - 1)] : p0;
+  PlVec2 p2 = c->polygon.n > 2 ? c->polygon.v[MIN (k + 1, c->polygon.n - 1)] : p1;
+  PlVec2 e = pl_vec2_add (p0, pl_vec2_add (pl_vec2_scale (pl_vec2_sub (p1, p0), u),
+                                           pl_vec2_scale (pl_vec2_sub (p2, p0), v)));
+  memset (out, 0, sizeof *out);
+  out->storey = c->storey;
+  out->eye = pl_vec3 (e.x, e.y, pl_scene_floor_z (scene, c->storey) + 1.6);
+  out->yaw = g_rand_double_range (rand, 0, 2 * G_PI);
+  out->pitch = 0;
+  out->fov = G_PI / 3;
+  out->aspect = 1.25;
+  out->near = 0.05;
+  out->far = 1000;
+}
+
+void
+pl_reference_path_view (const PlScene *scene, const PlPath *path, guint frame, PlView *out)
+{
+  memset (out, 0, sizeof *out);
+  pl_path_sample (path, frame, &out->eye, &out->yaw, &out->pitch);
+  out->fov = path->fov;
+  out->aspect = 1.25;
+  out->near = 0.05;
+  out->far = 1000;
+  guint best = 0;
+  double best_z = -G_MAXDOUBLE;
+  for (guint i = 0; i < scene->storeys.n; i++)
+    {
+      double z = scene->storeys.v[i].elevation;
+      if (z <= out->eye.z + 0.5 && z > best_z)
+        best = i, best_z = z;
+      else if (best_z == -G_MAXDOUBLE && z < scene->storeys.v[best].elevation)
+        best = i;
+    }
+  out->storey = best;
+}

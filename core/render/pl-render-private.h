@@ -1,0 +1,134 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* pl-render-private.h: the renderer's internals, shared by the files of
+ * core/render (programs, lighting, illumination textures, ID pass). */
+#pragma once
+
+#include <epoxy/gl.h>
+#include "pl-renderer.h"
+#include "pl-bitset.h"
+
+G_BEGIN_DECLS
+
+/* Attribute locations, fixed in every vertex shader with layout(location). */
+enum {
+  PL_ATTR_POSITION = 0,
+  PL_ATTR_NORMAL   = 1,
+  PL_ATTR_COLOR    = 2,   /* material colour (hw) */
+  PL_ATTR_LIT      = 3,   /* CPU-lit colour stream (sw) */
+  PL_ATTR_TEXCOORD = 4,
+  PL_ATTR_WEIGHT   = 5,
+};
+
+/* hw lighting: fixed-function GL's limit, headlight included. */
+#define PL_HW_MAX_LIGHTS 8
+
+/* The light model both paths evaluate (per vertex, Gouraud):
+ *   L = ambient + headlight * max (0, n·v̂) + Σ intensity · colour · max (0, n·l̂) · att (d)
+ *   att (d) = (1 - (d / range)²)² / (1 + (d / PL_LIGHT_D0)²) for d < range, else 0
+ *   colour = clamp (albedo · L, 0, 1)
+ * The window makes a light's reach finite and exact, so the CPU path may skip
+ * lights out of range without changing a single value. A light only reaches
+ * vertices whose z lies within its storey (floor - PL_LIGHT_Z_SLACK ..
+ * ceiling + PL_LIGHT_Z_SLACK): there are no shadows, and a lamp must not
+ * shine through a slab onto the storey above. */
+#define PL_LIGHT_D0      2.5
+#define PL_LIGHT_Z_SLACK 0.05
+
+typedef struct {
+  float pos[3];
+  float color[3];         /* colour × intensity */
+  float zmin, zmax;       /* storey slab the light reaches */
+} PlGpuLight;
+
+typedef struct {
+  GLuint program;
+  GLint  u_view_proj;
+  GLint  u_eye;
+  GLint  u_ambient, u_headlight, u_specular, u_range;
+  GLint  u_n_lights, u_light_pos, u_light_color, u_light_z;
+} PlSceneProgram;
+
+typedef struct _PlIllumination PlIllumination;
+typedef struct _PlSwLighting   PlSwLighting;
+
+/* A sorted, coalesced list of triangle runs [first, first + count). */
+typedef PL_ARRAY (PlRange) PlRunList;
+
+struct _PlRenderer {
+  const PlScene *scene;
+  const PlModel *model;
+  PlRenderOptions opt;
+  guint n_vertices, n_triangles;
+
+  PlSceneProgram hw, sw;
+
+  /* Indexed geometry: the model's vertices (PlVertex layout) and indices,
+   * plus the CPU-lit colour stream and a per-frame index stream. */
+  GLuint vao_indexed;
+  GLuint vbo_vertices, vbo_lit, ebo_static, ebo_stream;
+  /* Separate triangles: a de-indexed copy (vertex 3t + k is corner k of
+   * triangle t), built on first use. */
+  GLuint vao_separate;
+  GLuint vbo_sep_vertices, vbo_sep_lit, ebo_sep_stream;
+  gboolean separate_built;
+
+  /* Per-frame scratch, kept so a warm frame allocates nothing. */
+  PlBitset   tri_mark;            /* triangles selected by the visible set */
+  PlRunList  runs;                /* selected triangles as runs */
+  PlRunList  front_runs;          /* runs after CPU back-face culling */
+  PL_ARRAY (guint32) stream;      /* index stream */
+  PL_ARRAY (GLsizei) md_counts;
+  PL_ARRAY (void *)  md_offsets;
+  PL_ARRAY (GLint)   md_firsts;
+
+  PlSwLighting   *swl;
+  PlIllumination *illum;
+};
+
+/* pl-gl-program.c */
+gboolean pl_gl_check_context     (GError **error);
+GLuint   pl_gl_program_new       (const char *vertex, const char *fragment, GError **error);
+gboolean pl_scene_program_init   (PlSceneProgram *p, const char *vertex, GError **error);
+void     pl_scene_program_clear  (PlSceneProgram *p);
+/* view-projection of `view` into a column-major float[16] */
+void     pl_view_proj_matrix     (const PlView *view, float out[16]);
+
+/* pl-lighting-sw.c */
+/* Windowed attenuation, shared by the CPU path and (in GLSL) the shader. */
+double   pl_light_attenuation    (double d, double range);
+void     pl_gpu_light_from_scene (const PlScene *scene, guint light, PlGpuLight *out);
+/* Picks the at most `max` lights that matter most at the eye (hw path). Returns the count. */
+guint    pl_select_hw_lights     (const PlScene *scene, const PlView *view, double range,
+                                  PlGpuLight *out, guint max);
+PlSwLighting *pl_sw_lighting_new (const PlScene *scene, const PlModel *model, double range);
+void     pl_sw_lighting_free     (PlSwLighting *swl);
+/* Rebuilds the per-owner candidate light lists (lights or range changed). */
+void     pl_sw_lighting_update_lights (PlSwLighting *swl, double range);
+void     pl_sw_lighting_update_object (PlSwLighting *swl, guint object);
+void     pl_sw_lighting_update_door   (PlSwLighting *swl, guint opening);
+/* Colours of every vertex used by `runs` (indexed: once per shared vertex)
+ * into `colors` (RGBA8 per vertex; separate: per triangle corner). Returns the
+ * number of vertices lit and the touched vertex span [*lo, *hi). */
+guint    pl_sw_lighting_compute  (PlSwLighting *swl, const PlRenderOptions *opt, const PlView *view,
+                                  const PlRunList *runs, gboolean separate, guint *lo, guint *hi);
+const guint8 *pl_sw_lighting_colors (PlSwLighting *swl, gboolean separate);
+guint    pl_sw_lighting_n_lights (PlSwLighting *swl);
+
+/* pl-illumination.c */
+PlIllumination *pl_illumination_new  (const PlScene *scene, const PlModel *model,
+                                      const PlRenderOptions *opt, GError **error);
+void     pl_illumination_free        (PlIllumination *il);
+/* Draws the shadow decals of the architecture triangles in `runs` and the
+ * floor reflection quads of the view; depth test on, depth writes off.
+ * `drawn` marks the triangles the frame draws (NULL: all of them). */
+void     pl_illumination_draw        (PlIllumination *il, const PlRenderOptions *opt, const PlView *view,
+                                      const float view_proj[16], const PlBitset *drawn,
+                                      const PlRunList *runs, PlRenderStats *stats);
+
+/* pl-renderer-draw.c: the runs a visible set selects (sorted, coalesced);
+ * also leaves the selection in r->tri_mark when set != NULL. */
+void     pl_renderer_collect_runs    (PlRenderer *r, const PlVisibleSet *set, PlRunList *out);
+/* pl-renderer.c */
+void     pl_renderer_ensure_separate (PlRenderer *r);
+
+G_END_DECLS
