@@ -52,5 +52,10 @@ subdir('core')
 if epoxy_dep.found() and egl_dep.found()
   subdir('core/render')
 endif
+subdir('resources')
+if gtk_dep.found() and is_variable('portolan_render_dep')
+  subdir('ui')
+endif
+subdir('po')
 subdir('app')
 subdir('tests')

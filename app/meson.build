@@ -9,8 +9,14 @@ tool_sources = files(
 tool_sources += files('tool-generate.c')
 tool_sources += files('tool-verify.c', 'tool-bench.c')
 tool_sources += files('tool-stats.c')
+# renderer: verify --pixel (and bench) link it when it is built; it defines PL_HAVE_RENDER
+tool_deps = [portolan_dep] + (is_variable('portolan_render_dep') ? [portolan_render_dep] : [])
 
 portolan_tool = executable('portolan-tool', tool_sources,
-  dependencies: [portolan_dep],
+  dependencies: tool_deps,
   install: true,
 )
+# the GTK application
+if is_variable('portolan_ui_dep')
+  executable('portolan', 'portolan.c', dependencies: [portolan_ui_dep], install: true)
+endif

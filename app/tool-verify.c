@@ -49,6 +49,63 @@ judge_2d_free (gpointer self)
 
 static const VerifyJudge judge_2d = { "2d", judge_2d_new, judge_2d_run, judge_2d_free };
 
+#ifdef PL_HAVE_RENDER
+/* ---- the pixel judge (core/render): what the GPU shows ----
+ * An ID-buffer render of the whole model at --size (headless EGL), read
+ * back and written into the same PlReferenceResult, so the one checker
+ * below judges every culler against the pixels. */
+#include <stdlib.h>
+#include "pl-id-pass.h"
+
+static guint pixel_width = 320, pixel_height = 256;
+
+static gpointer
+judge_pixel_new (const PlScene *scene, const PlModel *model, GError **error)
+{
+  return pl_pixel_reference_new (scene, model, pixel_width, pixel_height, error);
+}
+
+static void
+judge_pixel_run (gpointer self, const PlView *view, PlReferenceResult *truth)
+{
+  g_autoptr (GError) error = NULL;
+  const PlIdResult *ids = pl_pixel_reference_run (self, view, &error);
+  if (ids == NULL)
+    {
+      /* An empty truth would pass every culler: stop instead. */
+      g_printerr ("portolan-tool verify: pixel reference failed: %s\n", error->message);
+      exit (1);
+    }
+  pl_id_result_to_reference (ids, truth);
+}
+
+static void
+judge_pixel_free (gpointer self)
+{
+  pl_pixel_reference_free (self);
+}
+
+static const VerifyJudge judge_pixel = { "pixel", judge_pixel_new, judge_pixel_run, judge_pixel_free };
+
+/* "WxH" with both in 1..16384. */
+static gboolean
+parse_pixel_size (const char *text)
+{
+  guint64 w = 0, h = 0;
+  char *end = NULL;
+  w = g_ascii_strtoull (text, &end, 10);
+  if (end == text || (*end != 'x' && *end != 'X'))
+    return FALSE;
+  const char *rest = end + 1;
+  h = g_ascii_strtoull (rest, &end, 10);
+  if (end == rest || *end != '\0' || w < 1 || h < 1 || w > 16384 || h > 16384)
+    return FALSE;
+  pixel_width = (guint) w;
+  pixel_height = (guint) h;
+  return TRUE;
+}
+#endif
+
 typedef struct {
   guint64 fn_objects, fn_triangles;
   guint   views_with_fn;
@@ -174,10 +231,11 @@ to_json (const char *scene_path, const char *judge, guint64 seed, const char *pa
 }
 
 static void
-print_table (const char *scene_path, const VerifyAcc *acc, const PlPvs *pvs)
+print_table (const char *scene_path, const char *judge, const VerifyAcc *acc, const PlPvs *pvs)
 {
   double n = MAX (acc->views, 1u);
-  g_print ("%s: %u views, truth: exact 2D reference (%.1f µs per view)\n", scene_path, acc->views,
+  g_print ("%s: %u views, truth: %s (%.1f µs per view)\n", scene_path, acc->views,
+           g_str_equal (judge, "pixel") ? "pixel reference (ID buffer)" : "exact 2D reference",
            acc->judge_ns / n / 1000);
   g_print ("visible per view: %.1f objects, %.0f triangles\n\n", acc->visible_objects / n, acc->visible_triangles / n);
   g_print ("%-11s %8s %8s %9s %9s %10s %11s %9s\n", "method", "FN obj", "FN tri", "excess o", "excess t",
@@ -207,11 +265,13 @@ tool_verify (int argc, char **argv)
   gint64 seed = 1;
   gboolean json = FALSE, pixel = FALSE;
   g_autofree char *path_file = NULL;
+  g_autofree char *pixel_size = NULL;
   GOptionEntry entries[] = {
     { "views", 0, 0, G_OPTION_ARG_INT, &views, "Number of random views (default 1000)", "N" },
     { "seed", 0, 0, G_OPTION_ARG_INT64, &seed, "Seed of the random views (default 1)", "S" },
     { "path", 0, 0, G_OPTION_ARG_FILENAME, &path_file, "Use every frame of this path instead", "FILE" },
     { "pixel", 0, 0, G_OPTION_ARG_NONE, &pixel, "Judge with the pixel reference (needs the renderer)", NULL },
+    { "size", 0, 0, G_OPTION_ARG_STRING, &pixel_size, "Resolution of the pixel reference (default 320x256)", "WxH" },
     { "json", 0, 0, G_OPTION_ARG_NONE, &json, "Print the result as one JSON object", NULL },
     { NULL }
   };
@@ -223,13 +283,26 @@ tool_verify (int argc, char **argv)
       g_printerr ("portolan-tool verify: expected one SCENE file and --views >= 1 (see --help)\n");
       return 2;
     }
+  const VerifyJudge *judge = &judge_2d;
   if (pixel)
     {
-      /* Extension point: the renderer adds a VerifyJudge "pixel" here. */
+#ifdef PL_HAVE_RENDER
+      if (pixel_size != NULL && !parse_pixel_size (pixel_size))
+        {
+          g_printerr ("portolan-tool verify: --size expects WxH, for example 640x512\n");
+          return 2;
+        }
+      judge = &judge_pixel;
+#else
       g_printerr ("portolan-tool verify: --pixel needs the renderer, which this build does not have\n");
       return 2;
+#endif
     }
-  const VerifyJudge *judge = &judge_2d;
+  else if (pixel_size != NULL)
+    {
+      g_printerr ("portolan-tool verify: --size only applies with --pixel\n");
+      return 2;
+    }
   g_autoptr (PlScene) scene = tool_load_scene (argv[1]);
   if (scene == NULL)
     return 1;
@@ -284,7 +357,7 @@ tool_verify (int argc, char **argv)
   if (json)
     tool_print_json (to_json (argv[1], judge->name, (guint64) seed, path_file, &acc, pvs));
   else
-    print_table (argv[1], &acc, pvs);
+    print_table (argv[1], judge->name, &acc, pvs);
 
   gboolean fn = FALSE;
   for (guint m = 0; m < PL_CULL_N_METHODS; m++)

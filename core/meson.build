@@ -15,9 +15,9 @@ core_sources += files('pl-scene-io.c', 'pl-scene-write.c', 'pl-scene-validate.c'
 # model building
 core_sources += files('pl-model.c', 'pl-model-walls.c')
 # generators
-core_sources += files('pl-generate.c', 'pl-generate-department.c', 'pl-generate-grid.c', 'pl-generate-furnish.c', 'pl-generate-recipes.c', 'pl-tour.c', 'pl-scene-index.c')
+core_sources += files('pl-generate.c', 'pl-generate-plan.c', 'pl-generate-department.c', 'pl-generate-grid.c', 'pl-generate-furnish.c', 'pl-generate-recipes.c', 'pl-tour.c', 'pl-scene-index.c')
 # culling
-core_sources += files('pl-wedge.c', 'pl-vfc.c', 'pl-dv.c', 'pl-dv-trace.c', 'pl-cull.c')
+core_sources += files('pl-wedge.c', 'pl-vfc.c', 'pl-dv.c', 'pl-dv-trace.c', 'pl-cull.c', 'pl-cull-locate.c')
 # pvs and references
 core_sources += files('pl-pvs.c', 'pl-pvs-stab.c', 'pl-reference.c', 'pl-reference-sweep.c')
 # editing: undoable commands, gravity placement, cutting openings

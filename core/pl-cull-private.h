@@ -20,6 +20,14 @@ typedef struct {
   guint    footprint;
 } PlCullPortal;
 
+/* A wall's solid, slightly enlarged: points q with
+ * -slack <= (q - a) . dir <= len + slack and |(q - a) x dir| <= half. */
+typedef struct {
+  guint  storey;
+  PlVec2 a, dir;         /* dir: unit direction a -> b */
+  double len, half, slack;
+} PlCullWall;
+
 /* One expanded (or skipped) visit of a cell during a DV traversal. */
 typedef struct {
   guint   cell;
@@ -70,6 +78,13 @@ struct _PlCuller {
   double         grid_sx, grid_sy;    /* buckets per metre */
   guint         *grid_start;          /* nx * ny + 1 */
   guint         *grid_items;
+  /* Wall solids (centre line +- half thickness), bucketed on the same grid,
+   * each with the cells its solid meets (pl-cull-locate.c). */
+  PlCullWall    *walls;
+  guint          n_walls;
+  guint         *wall_grid_start, *wall_grid_items;
+  guint         *wall_cell_start, *wall_cells;
+  PL_ARRAY (guint) eye_walls;         /* per frame: walls (any storey) whose solid holds the eye */
 
   /* Scratch, sized by _pl_culler_sync(); a warm frame allocates nothing. */
   guint         *eye_cells;
@@ -96,8 +111,21 @@ struct _PlCuller {
 
 /* Brings derived data and scratch up to date with the scene. */
 void   _pl_culler_sync         (PlCuller *c);
+/* Builds the locate grid and the wall solids (pl-cull-locate.c). */
+void   _pl_culler_build_locate (PlCuller *c);
+/* The cells a view starts in: those of view->storey containing the eye
+ * (boundary included) and, when the eye's plan position lies inside a wall's
+ * solid, every cell that solid meets: on view->storey only, or on every
+ * storey with `all_storeys` (see pl-cull-locate.c). Also fills c->eye_walls
+ * with every wall, of any storey, whose solid holds the eye. Returns 0 (and
+ * no walls) when the eye is in no cell. `cells` has room for every cell. */
+guint  _pl_culler_eye_cells    (PlCuller *c, const PlView *view, gboolean all_storeys, guint *cells);
+/* TRUE when wall w's solid meets `cell`. */
+gboolean _pl_culler_wall_meets (const PlCuller *c, guint wall, guint cell);
 /* Cells of `storey` containing q (boundary included), ascending; returns the count. */
 guint  _pl_culler_locate       (PlCuller *c, guint storey, PlVec2 q, guint *cells);
+/* The same, writing at most `max` cells. */
+guint  _pl_culler_locate_max   (PlCuller *c, guint storey, PlVec2 q, guint *cells, guint max);
 /* Advances the per-frame stamp (clearing the stamp arrays on wrap-around). */
 void   _pl_culler_next_stamp   (PlCuller *c);
 
@@ -119,7 +147,7 @@ void   _pl_dv_run              (PlCuller *c, gboolean polygon_level, const PlVie
 /* Trace recording (pl-dv-trace.c). */
 void   _pl_dv_trace_begin      (PlDvTrace *t, PlCullMethod method, const PlWedge *view_wedge);
 guint  _pl_dv_trace_add_step   (PlDvTrace *t, gint parent, guint depth, guint cell, gint portal,
-                                const PlWedge *wedge, gint covered_by);
+                                gboolean through_wall, const PlWedge *wedge, gint covered_by);
 /* Records the objects tested in `step`: whole[0..nw) and partial[0..np)
  * accepted (in that order), rejected[0..nr) rejected. */
 void   _pl_dv_trace_set_objects (PlDvTrace *t, guint step, const guint *whole, guint nw,

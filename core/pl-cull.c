@@ -103,6 +103,11 @@ derived_clear (PlCuller *c)
   g_clear_pointer (&c->door_cells, g_free);
   g_clear_pointer (&c->grid_start, g_free);
   g_clear_pointer (&c->grid_items, g_free);
+  g_clear_pointer (&c->walls, g_free);
+  g_clear_pointer (&c->wall_grid_start, g_free);
+  g_clear_pointer (&c->wall_grid_items, g_free);
+  g_clear_pointer (&c->wall_cell_start, g_free);
+  g_clear_pointer (&c->wall_cells, g_free);
 }
 
 static void
@@ -136,6 +141,7 @@ pl_culler_free (PlCuller *c)
   PL_ARRAY_CLEAR (c->step_rejected);
   PL_ARRAY_CLEAR (c->drawn_doors);
   PL_ARRAY_CLEAR (c->wedge_list);
+  PL_ARRAY_CLEAR (c->eye_walls);
   g_free (c);
 }
 
@@ -147,7 +153,8 @@ pl_culler_set_pvs (PlCuller *c, const PlPvs *pvs)
 
 /* Per-cell portal records and door adjacency. Doors normally take their cells
  * from the portal their opening makes; a door with no portal (an exterior
- * door) belongs to the cells of its storey that contain its midpoint. */
+ * door) belongs to the cells of its storey that contain its midpoint (found
+ * through the locate grid, which must be built first). */
 static void
 build_topology (PlCuller *c)
 {
@@ -167,7 +174,8 @@ build_topology (PlCuller *c)
           const PlPortal *po = &s->portals.v[p];
           PlCullPortal *r = &c->cell_portals[c->cell_portal_start[i] + k];
           r->portal = p;
-          r->other = pl_portal_other (po, i);
+          /* A portal to no valid cell (an unvalidated scene) leads nowhere. */
+          r->other = pl_portal_other (po, i) < nc && po->cell[0] < nc ? pl_portal_other (po, i) : G_MAXUINT;
           r->a = po->a;
           r->b = po->b;
           r->stair = po->kind == PL_PORTAL_STAIR;
@@ -194,15 +202,11 @@ build_topology (PlCuller *c)
         continue;
       PlVec2 a, b;
       pl_scene_opening_segment (s, o, &a, &b);
-      PlVec2 mid = pl_vec2_lerp (a, b, 0.5);
-      guint found = 0;
-      for (guint i = 0; i < nc && found < 2; i++)
-        {
-          const PlCell *cell = &s->cells.v[i];
-          if (cell->storey == s->walls.v[op->wall].storey &&
-              pl_convex_contains (cell->polygon.v, cell->polygon.n, mid) >= 0)
-            c->door_cells[2 * o + found++] = i;
-        }
+      guint found[8];
+      guint n = _pl_culler_locate_max (c, s->walls.v[op->wall].storey, pl_vec2_lerp (a, b, 0.5), found,
+                                       G_N_ELEMENTS (found));
+      for (guint k = 0; k < MIN (n, 2u); k++)
+        c->door_cells[2 * o + k] = found[k];
     }
 
   c->cell_door_start = g_new0 (guint, nc + 1);
@@ -222,75 +226,6 @@ build_topology (PlCuller *c)
           c->cell_doors[fill[c->door_cells[2 * o + k]]++] = o;
 }
 
-static inline guint
-grid_index (double v, double min, double scale, guint n)
-{
-  double f = floor ((v - min) * scale);
-  if (!(f > 0))
-    return 0;
-  if (f >= n)
-    return n - 1;
-  return (guint) f;
-}
-
-/* A uniform grid of about one bucket per cell over all cells' bounds; each
- * bucket lists (ascending) the cells whose bounds overlap it. A point inside a
- * cell's bounds falls in a bucket of that cell's range because both use the
- * same monotone bucket function. */
-static void
-build_grid (PlCuller *c)
-{
-  const PlScene *s = c->scene;
-  guint nc = s->cells.n;
-  PlBox2 all = pl_box2_empty ();
-  for (guint i = 0; i < nc; i++)
-    if (s->cells.v[i].polygon.n > 0)
-      {
-        pl_box2_add (&all, s->cells.v[i].bounds.min);
-        pl_box2_add (&all, s->cells.v[i].bounds.max);
-      }
-  if (nc == 0 || all.min.x > all.max.x)
-    all = (PlBox2) { { 0, 0 }, { 1, 1 } };
-  double w = MAX (all.max.x - all.min.x, 1e-9), h = MAX (all.max.y - all.min.y, 1e-9);
-  double side = sqrt (w * h / MAX (nc, 1u));
-  c->grid_nx = CLAMP ((guint) ceil (w / side), 1u, 4096u);
-  c->grid_ny = CLAMP ((guint) ceil (h / side), 1u, 4096u);
-  c->grid_bounds = all;
-  c->grid_sx = c->grid_nx / w;
-  c->grid_sy = c->grid_ny / h;
-  guint nb = c->grid_nx * c->grid_ny;
-  c->grid_start = g_new0 (guint, nb + 1);
-  for (int pass = 0; pass < 2; pass++)
-    {
-      g_autofree guint *fill = pass ? g_memdup2 (c->grid_start, (nb + 1) * sizeof (guint)) : NULL;
-      for (guint i = 0; i < nc; i++)
-        {
-          const PlBox2 *b = &s->cells.v[i].bounds;
-          if (s->cells.v[i].polygon.n == 0 || b->min.x > b->max.x)
-            continue;
-          guint x0 = grid_index (b->min.x, all.min.x, c->grid_sx, c->grid_nx);
-          guint x1 = grid_index (b->max.x, all.min.x, c->grid_sx, c->grid_nx);
-          guint y0 = grid_index (b->min.y, all.min.y, c->grid_sy, c->grid_ny);
-          guint y1 = grid_index (b->max.y, all.min.y, c->grid_sy, c->grid_ny);
-          for (guint y = y0; y <= y1; y++)
-            for (guint x = x0; x <= x1; x++)
-              {
-                guint k = y * c->grid_nx + x;
-                if (pass == 0)
-                  c->grid_start[k + 1]++;
-                else
-                  c->grid_items[fill[k]++] = i;
-              }
-        }
-      if (pass == 0)
-        {
-          for (guint k = 0; k < nb; k++)
-            c->grid_start[k + 1] += c->grid_start[k];
-          c->grid_items = g_new (guint, MAX (c->grid_start[nb], 1u));
-        }
-    }
-}
-
 void
 _pl_culler_sync (PlCuller *c)
 {
@@ -300,8 +235,8 @@ _pl_culler_sync (PlCuller *c)
   if (!resized && c->revision == s->revision)
     return;
   derived_clear (c);
+  _pl_culler_build_locate (c);
   build_topology (c);
-  build_grid (c);
   if (resized)
     {
       scratch_clear (c);
@@ -336,31 +271,6 @@ _pl_culler_next_stamp (PlCuller *c)
       memset (c->door_stamp, 0, MAX (c->n_openings, 1u) * sizeof (guint));
       c->stamp = 1;
     }
-}
-
-guint
-_pl_culler_locate (PlCuller *c, guint storey, PlVec2 q, guint *cells)
-{
-  const PlScene *s = c->scene;
-  if (!isfinite (q.x) || !isfinite (q.y) || s->cells.n == 0)
-    return 0;
-  const PlBox2 *g = &c->grid_bounds;
-  if (q.x < g->min.x || q.x > g->max.x || q.y < g->min.y || q.y > g->max.y)
-    return 0;
-  guint k = grid_index (q.y, g->min.y, c->grid_sy, c->grid_ny) * c->grid_nx +
-            grid_index (q.x, g->min.x, c->grid_sx, c->grid_nx);
-  guint n = 0;
-  for (guint j = c->grid_start[k]; j < c->grid_start[k + 1]; j++)
-    {
-      guint i = c->grid_items[j];
-      const PlCell *cell = &s->cells.v[i];
-      if (cell->storey != storey || q.x < cell->bounds.min.x || q.x > cell->bounds.max.x ||
-          q.y < cell->bounds.min.y || q.y > cell->bounds.max.y)
-        continue;
-      if (pl_convex_contains (cell->polygon.v, cell->polygon.n, q) >= 0)
-        cells[n++] = i;
-    }
-  return n;
 }
 
 guint
@@ -422,7 +332,7 @@ pl_culler_run (PlCuller *c, PlCullMethod method, const PlView *view, PlVisibleSe
     case PL_CULL_PVS_VFC:
     case PL_CULL_DV_OBJECT:
     case PL_CULL_DV_POLYGON:
-      n = _pl_culler_locate (c, view->storey, pl_vec2 (view->eye.x, view->eye.y), c->eye_cells);
+      n = _pl_culler_eye_cells (c, view, method == PL_CULL_PVS_VFC, c->eye_cells);
       if (n == 0)
         ok = FALSE;
       if (method != PL_CULL_PVS_VFC && trace)

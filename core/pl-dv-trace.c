@@ -74,8 +74,10 @@ pl_dv_trace_portal_sequence (const PlDvTrace *t, guint step, guint *portals, gui
 {
   g_return_val_if_fail (step < t->steps.n, 0);
   guint depth = t->steps.v[step].depth;
-  for (gint s = (gint) step; s >= 0 && t->steps.v[s].portal >= 0; s = t->steps.v[s].parent)
+  for (gint s = (gint) step; s >= 0; s = t->steps.v[s].parent)
     {
+      if (t->steps.v[s].portal < 0)
+        continue;
       guint pos = t->steps.v[s].depth - 1;
       if (pos < max)
         portals[pos] = (guint) t->steps.v[s].portal;
@@ -93,9 +95,10 @@ _pl_dv_trace_begin (PlDvTrace *t, PlCullMethod method, const PlWedge *view_wedge
 
 guint
 _pl_dv_trace_add_step (PlDvTrace *t, gint parent, guint depth, guint cell, gint portal,
-                       const PlWedge *wedge, gint covered_by)
+                       gboolean through_wall, const PlWedge *wedge, gint covered_by)
 {
   PlDvStep *s = PL_ARRAY_PUSH (t->steps);
+  s->through_wall = through_wall;
   s->parent = parent;
   s->depth = depth;
   s->cell = cell;

@@ -4,6 +4,7 @@
 
 #include <math.h>
 
+#include "pl-geom.h"
 #include "pl-cull-private.h"
 
 /* Dynamic visibility (paper §4.4): a depth-first walk over portal sequences
@@ -15,6 +16,7 @@ typedef struct {
   gboolean      poly;
   PlVisibleSet *out;
   PlDvTrace    *trace;
+  guint         storey;     /* the eye's */
 } DvRun;
 
 /* Resets the per-frame marks of object o on first touch in this frame. */
@@ -82,9 +84,12 @@ visit_objects (DvRun *r, guint v)
 
 /* Enters `cell` with wedge w: skipped when an earlier visit of the cell (this
  * frame) has a wedge containing w, otherwise registered, its objects tested,
- * and a frame pushed so that its portals get examined. */
+ * and a frame pushed so that its portals get examined. On a storey other
+ * than the eye's, the walls there that hold the eye's plan position are
+ * crossed at once into every other cell they meet, with the same wedge. */
 static void
-enter_cell (DvRun *r, guint cell, const PlWedge *w, gint parent_step, guint depth, gint portal)
+enter_cell (DvRun *r, guint cell, const PlWedge *w, gint parent_step, guint depth, gint portal,
+            gboolean through_wall)
 {
   PlCuller *c = r->c;
   gint covered = -1;
@@ -99,7 +104,7 @@ enter_cell (DvRun *r, guint cell, const PlWedge *w, gint parent_step, guint dept
   if (covered >= 0)
     {
       if (r->trace)
-        _pl_dv_trace_add_step (r->trace, parent_step, depth, cell, portal, w,
+        _pl_dv_trace_add_step (r->trace, parent_step, depth, cell, portal, through_wall, w,
                                c->visits.v[covered].step);
       return;
     }
@@ -115,7 +120,8 @@ enter_cell (DvRun *r, guint cell, const PlWedge *w, gint parent_step, guint dept
   vis->cell = cell;
   vis->wedge = *w;
   vis->next = c->cell_head[cell];
-  vis->step = r->trace ? (gint) _pl_dv_trace_add_step (r->trace, parent_step, depth, cell, portal, w, -1) : -1;
+  vis->step = r->trace ? (gint) _pl_dv_trace_add_step (r->trace, parent_step, depth, cell, portal,
+                                                       through_wall, w, -1) : -1;
   c->cell_head[cell] = (gint) v;
   r->out->stats.cells_visited++;
 
@@ -132,6 +138,22 @@ enter_cell (DvRun *r, guint cell, const PlWedge *w, gint parent_step, guint dept
   f->k = 0;
   f->portal_in = portal;
   f->depth = depth;
+
+  const PlScene *s = c->scene;
+  guint storey = s->cells.v[cell].storey;
+  if (storey == r->storey || c->eye_walls.n == 0)
+    return;
+  gint step = c->visits.v[v].step;
+  PlWedge wc = c->visits.v[v].wedge;   /* entering may move the visits */
+  for (guint k = 0; k < c->eye_walls.n; k++)
+    {
+      guint wi = c->eye_walls.v[k];
+      if (c->walls[wi].storey != storey || !_pl_culler_wall_meets (c, wi, cell))
+        continue;
+      for (guint m = c->wall_cell_start[wi]; m < c->wall_cell_start[wi + 1]; m++)
+        if (c->wall_cells[m] != cell)
+          enter_cell (r, c->wall_cells[m], &wc, step, depth, -1, TRUE);
+    }
 }
 
 static void
@@ -153,7 +175,7 @@ traverse (DvRun *r)
         }
       f->k++;
       const PlCullPortal *p = &c->cell_portals[j];
-      if (c->portal_on_path[p->portal])
+      if (c->portal_on_path[p->portal] || p->other == G_MAXUINT)
         continue;
       r->out->stats.portals_tested++;
       if (!pl_scene_portal_passable (s, p->portal))
@@ -170,7 +192,7 @@ traverse (DvRun *r)
       else
         cut = pl_wedge_narrow_segment (&vis->wedge, p->a, p->b, &nw);
       if (cut)
-        enter_cell (r, p->other, &nw, vis->step, f->depth + 1, (gint) p->portal);
+        enter_cell (r, p->other, &nw, vis->step, f->depth + 1, (gint) p->portal, FALSE);
     }
 }
 
@@ -178,8 +200,10 @@ traverse (DvRun *r)
 
 /* Back-face test against the eye in 3D, on the triangle's geometric normal
  * (the winding GL culls by). Culled only when the eye is behind the plane by
- * more than 1e-6 m plus a relative 1e-12 of the coordinates' magnitude
- * (covering the rounding of the normal and of eye - p0); no square root. */
+ * more than 1e-6 m plus 2^-22 of the coordinates' magnitude: the vertices are
+ * floats and the GPU decides the facing in single precision, so a plane
+ * within a few float ulps of the eye may be drawn as front-facing (this is
+ * also the 2D reference's tolerance). No square root. */
 static inline gboolean
 tri_front (const float *p0, const float *p1, const float *p2, PlVec3 eye)
 {
@@ -192,7 +216,7 @@ tri_front (const float *p0, const float *p1, const float *p2, PlVec3 eye)
     return TRUE;
   double mag = MAX (MAX (fabs (eye.x), fabs (eye.y)), fabs (eye.z)) +
                MAX (MAX (fabs (p0[0]), fabs (p0[1])), fabs (p0[2]));
-  double tol = 1e-6 + 1e-12 * mag;
+  double tol = 1e-6 + 0x1p-22 * mag;
   return d * d <= tol * tol * (nx * nx + ny * ny + nz * nz);
 }
 
@@ -335,7 +359,7 @@ void
 _pl_dv_run (PlCuller *c, gboolean polygon_level, const PlView *view, const PlWedge *wedge,
             const guint *eye_cells, guint n, PlVisibleSet *out, PlDvTrace *trace)
 {
-  DvRun r = { c, polygon_level, out, trace };
+  DvRun r = { c, polygon_level, out, trace, view->storey };
   _pl_culler_next_stamp (c);
   c->visits.n = c->stack.n = 0;
   c->visited_cells.n = c->accepted_objects.n = c->partial_objects.n = 0;
@@ -344,8 +368,16 @@ _pl_dv_run (PlCuller *c, gboolean polygon_level, const PlView *view, const PlWed
   /* Every start cell is registered before any is expanded, so a start cell
    * reached through a portal is recognised as covered by its own start. The
    * stack is empty here, so no portal is marked. */
+  const PlScene *s = c->scene;
+  PlVec2 eye = pl_vec2 (view->eye.x, view->eye.y);
   for (guint e = 0; e < n; e++)
-    enter_cell (&r, eye_cells[e], wedge, -1, 0, -1);
+    {
+      const PlCell *cell = &s->cells.v[eye_cells[e]];
+      /* Cells beside a wall the eye stands in, but out of view, add nothing. */
+      gboolean holds_eye = pl_convex_contains (cell->polygon.v, cell->polygon.n, eye) >= 0;
+      if (holds_eye || pl_wedge_meets_polygon (wedge, cell->polygon.v, cell->polygon.n))
+        enter_cell (&r, eye_cells[e], wedge, -1, 0, -1, !holds_eye);
+    }
   traverse (&r);
   collect_doors (&r);
 

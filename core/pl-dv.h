@@ -12,7 +12,11 @@
  * it carries was already followed, so nothing visible is lost, and long
  * cycles of cells stay cheap. There is no depth limit. Stair portals (no
  * segment) narrow to the angular span of the lower cell's polygon, or pass
- * the wedge unchanged when the eye is over or on it.
+ * the wedge unchanged when the eye is over or on it. An eye inside a wall's
+ * thickness sees through that wall (it is behind all its faces): it also
+ * starts in every cell the wall's solid meets, and walls of other storeys
+ * that hold the eye's plan position are crossed the same way when the
+ * traversal reaches them by a stair.
  *
  * A PlDvTrace, when passed to pl_culler_run(), records every step of that
  * traversal: which step it came from, the cell entered and the portal
@@ -28,9 +32,14 @@ G_BEGIN_DECLS
 
 typedef struct {
   gint     parent;          /* the step this one was entered from; -1 for a start step */
-  guint    depth;           /* portals crossed from the eye's cell: 0 for a start step */
+  guint    depth;           /* portals crossed from the start cell: 0 for a start step */
   guint    cell;            /* the cell entered */
-  gint     portal;          /* the portal crossed to enter it; -1 for a start step */
+  gint     portal;          /* the portal crossed to enter it; -1 for a start step or a wall crossing */
+  /* Entered through the solid of a wall that the eye's plan position lies in
+   * (the camera is behind all of that wall's faces and sees through it): a
+   * start cell beside such a wall, or a cell beside such a wall of another
+   * storey reached from its neighbour. No portal is crossed. */
+  gboolean through_wall;
   PlWedge  wedge;           /* the wedge narrowed through every portal of the sequence */
   /* >= 0: this revisit was not expanded because the wedge of step
    * `covered_by` (same cell, earlier) contains its wedge; no objects were
@@ -65,9 +74,9 @@ const PlDvStep *pl_dv_trace_get_step         (const PlDvTrace *trace, guint i);
 /* The object pool that the steps' ranges index. */
 const guint    *pl_dv_trace_objects          (const PlDvTrace *trace);
 
-/* Writes the portal sequence that led to `step`, from the eye's cell
+/* Writes the portal sequence that led to `step`, from its start cell
  * outwards, into portals[0 .. min (depth, max)) and returns its length
- * (the step's depth). */
+ * (the step's depth). Wall crossings are not portals and are skipped. */
 guint           pl_dv_trace_portal_sequence  (const PlDvTrace *trace, guint step,
                                               guint *portals, guint max);
 

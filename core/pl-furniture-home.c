@@ -96,7 +96,9 @@ void
 pl_furniture_build_plant (PlFurnitureType *t)
 {
   PlMesh *m = &t->mesh;
-  const PlVec2 pot[] = { { 0.12, 0 }, { 0.165, 0.31 }, { 0.18, 0.33 }, { 0.18, 0.35 }, { 0.165, 0.35 }, { 0.155, 0.30 } };
+  /* Flared wall, rolled rim, and down the inside to the soil. */
+  const PlVec2 pot[] = { { 0.12, 0 }, { 0.165, 0.31 }, { 0.18, 0.33 }, { 0.18, 0.35 }, { 0.165, 0.35 },
+                         { 0.155, 0.30 } };
   pl_mesh_add_lathe (m, v3 (0, 0, 0), pot, G_N_ELEMENTS (pot), FALSE, 16, MAT_TERRACOTTA);
   pl_mesh_add_cylinder (m, 0, 0, 0.295, 0.315, 0.156, 0.158, 12, MAT_SOIL);
   const double top = 1.25;

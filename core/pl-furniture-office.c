@@ -136,7 +136,10 @@ pl_furniture_build_computer (PlFurnitureType *t)
   /* Tower: case, darker front panel, drive bay and power button. */
   pl_mesh_add_box (m, v3 (0.20, -0.27, 0.01), v3 (0.39, 0.09, 0.44), MAT_PLASTIC_GREY);
   for (int i = 0; i < 4; i++)
-    pl_mesh_add_box (m, v3 (i & 1 ? 0.36 : 0.21, i & 2 ? 0.05 : -0.26, 0), v3 (i & 1 ? 0.38 : 0.23, i & 2 ? 0.08 : -0.23, 0.01), MAT_RUBBER);
+    {
+      double x = i & 1 ? 0.36 : 0.21, y = i & 2 ? 0.05 : -0.26;
+      pl_mesh_add_box (m, v3 (x, y, 0), v3 (x + 0.02, y + 0.03, 0.01), MAT_RUBBER);
+    }
   pl_mesh_add_box (m, v3 (0.205, 0.09, 0.015), v3 (0.385, 0.1, 0.435), MAT_PLASTIC_BLK);
   pl_mesh_add_box (m, v3 (0.22, 0.1, 0.34), v3 (0.37, 0.104, 0.38), MAT_PLASTIC_GREY);
   pl_mesh_add_hcylinder (m, v3 (0.295, 0.103, 0.405), 1, 0.006, 0.011, 8, MAT_PLASTIC_GREY);
@@ -171,8 +174,10 @@ pl_furniture_build_printer (PlFurnitureType *t)
   /* Vent slots on both sides. */
   for (int k = -1; k <= 1; k += 2)
     for (int i = 0; i < 3; i++)
-      pl_mesh_add_box (m, v3 (k < 0 ? -0.212 : 0.205, -0.15 + 0.05 * i, 0.16), v3 (k < 0 ? -0.205 : 0.212, -0.12 + 0.05 * i, 0.24),
-                       MAT_PLASTIC_GREY);
+      {
+        double x0 = k < 0 ? -0.212 : 0.205, ys = -0.15 + 0.05 * i;
+        pl_mesh_add_box (m, v3 (x0, ys, 0.16), v3 (x0 + 0.007, ys + 0.03, 0.24), MAT_PLASTIC_GREY);
+      }
   pl_furniture_finish (t, 0, 0, 0);
 }
 

@@ -17,39 +17,34 @@
 
 #include "pl-generate-furnish.h"
 
-/* Names tried for each kind, first match wins; a kind may fall back to
- * another kind when the catalog has none of its names. */
+/* The catalog name of each kind; a kind the catalog lacks falls back to
+ * another (PL_FT_N: none, the piece is left out) or, when required, makes
+ * generation fail. */
 static const struct {
-  const char     *names[3];
-  PlFurnitureKind fallback;   /* PL_FT_N: required, or simply absent */
+  const char     *name;
+  PlFurnitureKind fallback;
   gboolean        required;
 } kinds[PL_FT_N] = {
-  [PL_FT_DESK]           = { { "desk" }, PL_FT_N, TRUE },
-  [PL_FT_OFFICE_CHAIR]   = { { "office-chair", "office_chair" }, PL_FT_CHAIR, FALSE },
-  [PL_FT_CHAIR]          = { { "chair" }, PL_FT_N, TRUE },
-  [PL_FT_TABLE]          = { { "table" }, PL_FT_DESK, FALSE },
-  [PL_FT_BOOKSHELF]      = { { "bookshelf", "bookcase" }, PL_FT_N, TRUE },
-  [PL_FT_FILING_CABINET] = { { "filing-cabinet", "filing_cabinet" }, PL_FT_N, FALSE },
-  [PL_FT_SOFA]           = { { "sofa" }, PL_FT_N, FALSE },
-  [PL_FT_ARMCHAIR]       = { { "armchair" }, PL_FT_CHAIR, FALSE },
-  [PL_FT_COFFEE_TABLE]   = { { "coffee-table", "coffee_table" }, PL_FT_N, FALSE },
-  [PL_FT_COMPUTER]       = { { "computer", "monitor" }, PL_FT_N, FALSE },
-  [PL_FT_PLANT]          = { { "plant" }, PL_FT_N, FALSE },
-  [PL_FT_FLOOR_LAMP]     = { { "floor-lamp", "lamp" }, PL_FT_N, FALSE },
-  [PL_FT_DESK_LAMP]      = { { "desk-lamp" }, PL_FT_N, FALSE },
-  [PL_FT_WHITEBOARD]     = { { "whiteboard" }, PL_FT_N, FALSE },
-  [PL_FT_LOCKER]         = { { "locker", "lockers" }, PL_FT_FILING_CABINET, FALSE },
-  [PL_FT_BIN]            = { { "bin", "waste-bin", "wastebasket" }, PL_FT_N, FALSE },
-  [PL_FT_CABINET]        = { { "cabinet", "cupboard" }, PL_FT_FILING_CABINET, FALSE },
-  [PL_FT_LAB_BENCH]      = { { "lab-bench", "workbench" }, PL_FT_DESK, FALSE },
-  [PL_FT_LECTERN]        = { { "lectern" }, PL_FT_DESK, FALSE },
-  [PL_FT_TOILET]         = { { "toilet", "wc" }, PL_FT_N, FALSE },
-  [PL_FT_SINK]           = { { "sink", "washbasin" }, PL_FT_N, FALSE },
-  [PL_FT_STAIRCASE]      = { { "staircase", "stairs" }, PL_FT_N, TRUE },
-  [PL_FT_COUNTER]        = { { "counter", "kitchen-counter" }, PL_FT_CABINET, FALSE },
-  [PL_FT_PRINTER]        = { { "printer", "copier" }, PL_FT_N, FALSE },
-  [PL_FT_SHELF]          = { { "shelf", "shelving" }, PL_FT_BOOKSHELF, FALSE },
-  [PL_FT_COAT_RACK]      = { { "coat-rack" }, PL_FT_N, FALSE },
+  [PL_FT_DESK]           = { "desk", PL_FT_N, TRUE },
+  [PL_FT_OFFICE_CHAIR]   = { "office-chair", PL_FT_CHAIR, FALSE },
+  [PL_FT_CHAIR]          = { "chair", PL_FT_N, TRUE },
+  [PL_FT_TABLE]          = { "table", PL_FT_DESK, FALSE },
+  [PL_FT_BOOKSHELF]      = { "bookshelf", PL_FT_N, TRUE },
+  [PL_FT_FILING_CABINET] = { "filing-cabinet", PL_FT_N, FALSE },
+  [PL_FT_SOFA]           = { "sofa", PL_FT_N, FALSE },
+  [PL_FT_ARMCHAIR]       = { "armchair", PL_FT_CHAIR, FALSE },
+  [PL_FT_COFFEE_TABLE]   = { "coffee-table", PL_FT_N, FALSE },
+  [PL_FT_COMPUTER]       = { "computer", PL_FT_N, FALSE },
+  [PL_FT_PLANT]          = { "plant", PL_FT_N, FALSE },
+  [PL_FT_FLOOR_LAMP]     = { "floor-lamp", PL_FT_N, FALSE },
+  [PL_FT_WHITEBOARD]     = { "whiteboard", PL_FT_N, FALSE },
+  [PL_FT_LOCKER]         = { "locker", PL_FT_FILING_CABINET, FALSE },
+  [PL_FT_BIN]            = { "bin", PL_FT_N, FALSE },
+  [PL_FT_CABINET]        = { "cabinet", PL_FT_FILING_CABINET, FALSE },
+  [PL_FT_LAB_BENCH]      = { "lab-bench", PL_FT_DESK, FALSE },
+  [PL_FT_STAIRCASE]      = { "staircase", PL_FT_N, TRUE },
+  [PL_FT_PRINTER]        = { "printer", PL_FT_N, FALSE },
+  [PL_FT_COAT_RACK]      = { "coat-rack", PL_FT_N, FALSE },
 };
 
 gboolean
@@ -60,14 +55,12 @@ pl_furnisher_init (PlFurnisher *f, PlScene *scene, PlRng *rng, GError **error)
   f->rng = rng;
   for (guint k = 0; k < PL_FT_N; k++)
     {
-      f->types[k] = G_MAXUINT;
-      for (guint j = 0; j < G_N_ELEMENTS (kinds[k].names) && kinds[k].names[j]; j++)
-        if (pl_catalog_lookup (scene->catalog, kinds[k].names[j], &f->types[k]))
-          break;
+      if (!pl_catalog_lookup (scene->catalog, kinds[k].name, &f->types[k]))
+        f->types[k] = G_MAXUINT;
       if (f->types[k] == G_MAXUINT && kinds[k].required)
         {
           g_set_error (error, PL_GENERATE_ERROR, PL_GENERATE_ERROR_PRESET,
-                       "the furniture catalog has no “%s”", kinds[k].names[0]);
+                       "the furniture catalog has no “%s”", kinds[k].name);
           return FALSE;
         }
     }
@@ -259,8 +252,14 @@ room_place_wall (Room *r, PlFurnitureKind kind, PlSide side, WallPolicy policy, 
 
   /* Blocked spans along the wall: everything overlapping the band, and for
    * pieces taller than a window's sill, the windows of this side. */
-  guint cap = r->blocked.n + r->windows.n + 2;
-  double (*iv)[2] = g_alloca (cap * sizeof (double[2]));
+  guint cap = r->blocked.n + r->windows.n + 1;
+  if (r->scratch_cap < 2 * cap)
+    {
+      r->scratch_cap = 2 * cap;
+      r->scratch = g_renew (double, r->scratch, 2 * r->scratch_cap);
+    }
+  double (*iv)[2] = (double (*)[2]) r->scratch;
+  double (*free_spans)[2] = iv + cap;
   guint n = 0;
   for (guint i = 0; i < r->blocked.n; i++)
     {
@@ -290,12 +289,11 @@ room_place_wall (Room *r, PlFurnitureKind kind, PlSide side, WallPolicy policy, 
   /* Free spans long enough for the piece; choose a centre by policy. */
   double best = NAN, best_score = G_MAXDOUBLE;
   guint n_free = 0;
-  double free_spans[64][2];
   double cur = lo;
   for (guint i = 0; i <= n; i++)
     {
       double next = i < n ? iv[i][0] : hi;
-      if (next - cur >= 2 * half_along && n_free < G_N_ELEMENTS (free_spans))
+      if (next - cur >= 2 * half_along)
         {
           free_spans[n_free][0] = cur + half_along;
           free_spans[n_free][1] = next - half_along;
@@ -470,6 +468,7 @@ room_end (Room *r)
   PL_ARRAY_CLEAR (r->blocked);
   PL_ARRAY_CLEAR (r->windows);
   PL_ARRAY_CLEAR (r->placed);
+  g_clear_pointer (&r->scratch, g_free);
 }
 
 guint

@@ -44,6 +44,8 @@ typedef struct {
   double            door_at;        /* centre of that door along its side */
   gboolean          has_window;     /* window_side: the side with the most glazing */
   PlSide            window_side;
+  double           *scratch;        /* room_place_wall()'s span lists */
+  guint             scratch_cap;    /* in pairs */
 } Room;
 
 /* Sets up the room state of plan cell `cell`: usable floor, keep-outs for

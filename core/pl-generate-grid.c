@@ -28,6 +28,8 @@
 #define FLOOR_TO_FLOOR 3.5
 #define MAX_CELLS  2000000u
 #define MAX_OBJECTS 20000000u
+/* Furnishing a room costs time quadratic in its pieces: rooms stay below this. */
+#define MAX_PER_ROOM 1000u
 
 typedef struct {
   guint modules;            /* corridor length in modules */
@@ -90,6 +92,9 @@ static PlRoomUse
 pick_use (Grid *g, guint modules)
 {
   double u = pl_rng_uniform (&g->rng);
+  /* Rooms enlarged for a dense quota are open-plan offices and labs. */
+  if (g->room_w > ROOM_W)
+    return u < 0.7 ? PL_USE_OFFICE : PL_USE_LAB;
   if (modules >= 2)
     return u < 0.35 ? PL_USE_LAB : u < 0.6 ? PL_USE_SEMINAR : u < 0.7 ? PL_USE_WORKSHOP : PL_USE_OFFICE;
   return u < 0.65 ? PL_USE_OFFICE : u < 0.77 ? PL_USE_LAB : u < 0.85 ? PL_USE_MEETING
@@ -151,7 +156,6 @@ add_room (Grid *g, guint st, guint b, guint side, guint k, guint m, guint w, gui
 {
   PlPlan *plan = &g->plan;
   char name[96];
-  const Block *bl = &g->blocks[b];
   double yc0 = g->block_y[b] + g->room_d, yc1 = yc0 + CORRIDOR_W;
   double x0 = module_x (g, m), x1 = module_x (g, m + w);
   double ry0 = side ? yc1 : g->block_y[b], ry1 = side ? yc1 + g->room_d : yc0;
@@ -160,7 +164,6 @@ add_room (Grid *g, guint st, guint b, guint side, guint k, guint m, guint w, gui
               b, side, k);
   guint c = pl_plan_add_cell (plan, name, use == PL_USE_STAIRWELL ? PL_CELL_STAIRWELL : PL_CELL_ROOM, use, st,
                               x0, ry0, x1, ry1);
-  (void) bl;
   if (use == PL_USE_STAIRWELL)
     {
       /* The foot's door is beside the flight's foot (the west end), the
@@ -317,6 +320,14 @@ _pl_generate_grid (const PlGenerateOptions *options, PlCatalog *catalog, GError 
     }
   guint64 furnished = (guint64) rooms * storeys - (storeys - 1) * 2;
   guint64 wanted = options->objects ? options->objects : (guint64) (BASE_DENSITY * furnished);
+  if (wanted > MAX_PER_ROOM * furnished)
+    {
+      g_set_error (error, PL_GENERATE_ERROR, PL_GENERATE_ERROR_SIZE,
+                   "grid: %" G_GUINT64_FORMAT " objects in %" G_GUINT64_FORMAT " rooms is more than %u a room",
+                   wanted, furnished, MAX_PER_ROOM);
+      g_free (g.blocks);
+      return NULL;
+    }
   double per_room = (double) wanted / MAX (furnished, (guint64) 1);
   double s = per_room > BASE_DENSITY ? sqrt (per_room / BASE_DENSITY) : 1.0;
   g.room_w = quarter (ROOM_W * s);

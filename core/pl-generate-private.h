@@ -108,7 +108,7 @@ typedef struct {
 #define PL_GEN_WINDOW_HEAD   2.30
 #define PL_GEN_EYE_HEIGHT    1.60
 /* Corridors get one piece (locker, bin, plant, cabinet) per this length. */
-#define PL_CORRIDOR_SPACING  7.0
+#define PL_CORRIDOR_SPACING  9.0
 
 void     pl_plan_init        (PlPlan *plan);
 void     pl_plan_clear       (PlPlan *plan);
@@ -132,16 +132,15 @@ gboolean pl_plan_shared_edge (const PlPlan *plan, guint a, guint b, gboolean *ho
  * then fills the plan's apertures and insets. The scene's storeys must exist.
  * Fails when a link does not fit on its boundary. */
 gboolean pl_plan_build       (PlPlan *plan, PlScene *scene, GError **error);
-/* Ceiling lights, about one per 12 m^2, in every cell. */
+/* Ceiling lights, about one per 13.5 m^2, in every cell. */
 void     pl_plan_add_lights  (const PlPlan *plan, PlScene *scene);
 
 /* Catalog types the furnisher uses, looked up once by name. */
 typedef enum {
   PL_FT_DESK, PL_FT_OFFICE_CHAIR, PL_FT_CHAIR, PL_FT_TABLE, PL_FT_BOOKSHELF,
   PL_FT_FILING_CABINET, PL_FT_SOFA, PL_FT_ARMCHAIR, PL_FT_COFFEE_TABLE, PL_FT_COMPUTER,
-  PL_FT_PLANT, PL_FT_FLOOR_LAMP, PL_FT_DESK_LAMP, PL_FT_WHITEBOARD, PL_FT_LOCKER,
-  PL_FT_BIN, PL_FT_CABINET, PL_FT_LAB_BENCH, PL_FT_LECTERN, PL_FT_TOILET, PL_FT_SINK,
-  PL_FT_STAIRCASE, PL_FT_COUNTER, PL_FT_PRINTER, PL_FT_SHELF, PL_FT_COAT_RACK,
+  PL_FT_PLANT, PL_FT_FLOOR_LAMP, PL_FT_WHITEBOARD, PL_FT_LOCKER,
+  PL_FT_BIN, PL_FT_CABINET, PL_FT_LAB_BENCH, PL_FT_STAIRCASE, PL_FT_PRINTER, PL_FT_COAT_RACK,
   PL_FT_N
 } PlFurnitureKind;
 

@@ -94,19 +94,16 @@ room_rollback (Room *r, Mark m)
   r->f->scene->objects.n = m.objects;
 }
 
-/* A desk with its chair, a computer on its top and sometimes a lamp. */
+/* A desk against a wall with its seat in front and a computer on its top. */
 static gint
 workstation_at_wall (Room *r, PlFurnitureKind desk_kind, PlFurnitureKind seat, PlSide side, WallPolicy policy,
-                     double target, double lamp_chance)
+                     double target)
 {
   gint desk = room_place_wall (r, desk_kind, side, policy, target);
   if (desk < 0)
     return -1;
   room_place_front (r, desk, seat, jitter (r, 0.15), 0.12, TRUE);
-  double u = jitter (r, 0.4);
-  room_place_on (r, desk, PL_FT_COMPUTER, u, -1, 0);
-  if (pl_rng_chance (r->f->rng, lamp_chance))
-    room_place_on (r, desk, PL_FT_DESK_LAMP, u > 0 ? -1 : 1, -0.6, 0);
+  room_place_on (r, desk, PL_FT_COMPUTER, jitter (r, 0.4), -1, 0);
   return desk;
 }
 
@@ -147,18 +144,19 @@ office (Room *r)
 {
   PlSide door = door_side (r), work = work_side (r), s1, s2;
   side_walls (work, &s1, &s2);
-  gint desk = workstation_at_wall (r, PL_FT_DESK, PL_FT_OFFICE_CHAIR, work, WALL_NEAR, side_mid (r, work) + jitter (r, 0.4), 0.0);
+  gint desk = workstation_at_wall (r, PL_FT_DESK, PL_FT_OFFICE_CHAIR, work, WALL_NEAR, side_mid (r, work) + jitter (r, 0.4));
   if (desk < 0)
-    desk = workstation_at_wall (r, PL_FT_DESK, PL_FT_OFFICE_CHAIR, s1, WALL_NEAR, edge_coord (r, work), 0.0);
+    desk = workstation_at_wall (r, PL_FT_DESK, PL_FT_OFFICE_CHAIR, s1, WALL_NEAR, edge_coord (r, work));
   gboolean swap = pl_rng_chance (r->f->rng, 0.5);
   PlSide a = swap ? s2 : s1, b = swap ? s1 : s2;
-  wall_piece_at (r, PL_FT_BOOKSHELF, a, work);
+  /* Most occupants keep a bookshelf, the others a filing cabinet. */
+  wall_piece_at (r, pl_rng_chance (r->f->rng, 0.85) ? PL_FT_BOOKSHELF : PL_FT_FILING_CABINET, a, work);
   /* The extras: each office draws up to two, distinct. */
   static const struct { PlFurnitureKind kind; double weight; } extras[] = {
     { PL_FT_FILING_CABINET, 3 }, { PL_FT_PLANT, 2 }, { PL_FT_CHAIR, 2 }, { PL_FT_BOOKSHELF, 1.5 },
     { PL_FT_BIN, 2 }, { PL_FT_COAT_RACK, 1 }, { PL_FT_WHITEBOARD, 0.7 }, { PL_FT_FLOOR_LAMP, 0.5 },
   };
-  guint n_extra = pl_rng_chance (r->f->rng, 0.35) ? 0 : pl_rng_chance (r->f->rng, 0.75) ? 1 : 2;
+  guint n_extra = pl_rng_chance (r->f->rng, 0.6) ? 0 : pl_rng_chance (r->f->rng, 0.8) ? 1 : 2;
   guint used = 0;
   for (guint k = 0; k < n_extra; k++)
     {
@@ -210,16 +208,21 @@ lab (Room *r, gboolean hardware)
   PlFurnitureKind desk = hardware ? PL_FT_LAB_BENCH : PL_FT_DESK;
   double len = along_x (work) ? r->inner.x1 - r->inner.x0 : r->inner.y1 - r->inner.y0;
   double lo = along_x (work) ? r->inner.x0 : r->inner.y0;
-  guint n = (guint) MAX (1.0, floor (len / (hardware ? 3.0 : 2.1)));
+  guint n = (guint) MAX (1.0, floor (len / (hardware ? 3.0 : 2.5)));
   for (guint k = 0; k < n; k++)
-    workstation_at_wall (r, desk, PL_FT_CHAIR, work, WALL_NEAR, lo + len * (k + 0.5) / n, 0.0);
+    workstation_at_wall (r, desk, PL_FT_CHAIR, work, WALL_NEAR, lo + len * (k + 0.5) / n);
   room_place_wall (r, PL_FT_WHITEBOARD, s1, WALL_NEAR, side_mid (r, s1));
   printer_station (r, s2);
-  wall_piece_at (r, hardware ? PL_FT_LOCKER : PL_FT_BOOKSHELF, s2, work);
   if (hardware)
-    wall_piece_at (r, PL_FT_CABINET, opposite (work), s2);
+    {
+      wall_piece_at (r, PL_FT_LOCKER, s2, work);
+      wall_piece_at (r, PL_FT_CABINET, opposite (work), s2);
+    }
   corner_piece (r, PL_FT_BIN);
 }
+
+/* Tables pushed together keep the placement gap between them. */
+#define JOINT (PL_FURNISH_GAP + 0.01)
 
 /* Tables joined end to end along the room's long axis, chairs around them. */
 static void
@@ -233,16 +236,16 @@ table_group (Room *r, guint max_tables, double shift, gboolean end_chairs)
   double tl = 2 * t->half_extent.x, tw = 2 * t->half_extent.y;
   double room_long = long_x ? w : d;
   double chair = 2 * ch->half_extent.y + 0.2;
-  guint n = MIN (max_tables, (guint) MAX (0.0, floor ((room_long - 2 * chair - 0.9) / (tl + 0.01))));
+  guint n = MIN (max_tables, (guint) MAX (0.0, floor ((room_long - 2 * chair - 0.9) / (tl + JOINT))));
   if (n == 0 || (long_x ? d : w) < tw + 2 * chair + 0.4)
     return;
   double cx = (r->inner.x0 + r->inner.x1) / 2 + (long_x ? shift : 0);
   double cy = (r->inner.y0 + r->inner.y1) / 2 + (long_x ? 0 : shift);
-  double total = n * tl + (n - 1) * 0.01;
+  double total = n * tl + (n - 1) * JOINT;
   gint first = -1, last = -1;
   for (guint k = 0; k < n; k++)
     {
-      double off = -total / 2 + tl / 2 + k * (tl + 0.01);
+      double off = -total / 2 + tl / 2 + k * (tl + JOINT);
       gint got = room_place (r, PL_FT_TABLE, round ((cx + (long_x ? off : 0)) * 100) / 100,
                              round ((cy + (long_x ? 0 : off)) * 100) / 100, rot);
       if (got < 0)
@@ -273,7 +276,6 @@ seminar (Room *r)
   side_walls (work, &s1, &s2);
   room_place_wall (r, PL_FT_WHITEBOARD, s1, WALL_NEAR, side_mid (r, s1));
   table_group (r, 2, 0.3, TRUE);
-  wall_piece_at (r, PL_FT_CABINET, s2, work);
   corner_piece (r, PL_FT_PLANT);
 }
 
@@ -314,7 +316,7 @@ lecture (Room *r)
   /* Desk rows: long side across the room, two seats each. */
   guint rot = long_x ? 1 : 0;
   double tl = 2 * t->half_extent.x, tw = 2 * t->half_extent.y, cd = 2 * ch->half_extent.y;
-  double pitch = tw + cd + 0.75;
+  double pitch = tw + cd + 0.9;
   double across_lo = long_x ? r->inner.y0 : r->inner.x0, across_hi = long_x ? r->inner.y1 : r->inner.x1;
   if (door == (long_x ? PL_SIDE_N : PL_SIDE_E))
     across_hi -= 1.2;
@@ -357,9 +359,7 @@ store (Room *r)
 {
   PlSide door = door_side (r), s1, s2;
   side_walls (door, &s1, &s2);
-  for (guint n = 0; n < 2; n++)
-    room_place_wall (r, PL_FT_SHELF, s1, WALL_LOW, 0);
-  room_place_wall (r, PL_FT_SHELF, s2, WALL_HIGH, 0);
+  room_place_wall (r, PL_FT_BOOKSHELF, s1, WALL_LOW, 0);
   wall_piece_at (r, PL_FT_FILING_CABINET, s2, door);
 }
 
@@ -387,6 +387,18 @@ lounge_group (Room *r, PlSide side, double target)
   return TRUE;
 }
 
+static guint
+gcd (guint a, guint b)
+{
+  while (b)
+    {
+      guint t = a % b;
+      a = b;
+      b = t;
+    }
+  return a;
+}
+
 /* A table with chairs around it, free-standing at the first free spot of a
  * shuffled lattice; at least two chairs or nothing. */
 static gboolean
@@ -401,7 +413,7 @@ dining_group (Room *r)
   guint n = nx * ny, start = pl_rng_below (r->f->rng, n);
   /* A stride coprime with n visits every lattice point once, spread out. */
   guint stride = 7919 % n ? 7919 % n : 1;
-  while (n > 1 && stride > 1 && n % stride == 0)
+  while (gcd (stride, n) != 1)
     stride--;
   for (guint k = 0; k < n; k++)
     {
@@ -441,10 +453,10 @@ open_area (Room *r, gboolean lobby)
             room_place_on (r, desk, PL_FT_COMPUTER, 0.5, 1, 2);
         }
     }
-  /* Two lounges on the long walls, then tables with chairs (the common
-   * room), plants in corners, shelves or notice boards on the walls. */
+  /* A lounge on a long wall, then tables with chairs (the common room),
+   * plants in corners, shelves or notice boards on the walls. */
   guint lounges = 0;
-  for (guint k = 0; k < 4 && lounges < 2; k++)
+  for (guint k = 0; k < 4 && lounges < 1; k++)
     lounges += lounge_group (r, all[k], along_x (all[k]) ? (r->inner.x0 + r->inner.x1) / 2
                                                        : (r->inner.y0 + r->inner.y1) / 2);
   for (guint k = 0; k < (lobby ? 0u : 2u); k++)
@@ -453,7 +465,7 @@ open_area (Room *r, gboolean lobby)
     corner_piece (r, PL_FT_PLANT);
   room_place_wall (r, lobby ? PL_FT_WHITEBOARD : PL_FT_BOOKSHELF, PL_SIDE_E, WALL_RANDOM, 0);
   if (!lobby)
-    room_place_wall (r, PL_FT_COUNTER, PL_SIDE_E, WALL_RANDOM, 0);
+    room_place_wall (r, PL_FT_CABINET, PL_SIDE_E, WALL_RANDOM, 0);
   else
     room_place_wall (r, PL_FT_COAT_RACK, PL_SIDE_W, WALL_RANDOM, 0);
   corner_piece (r, PL_FT_BIN);

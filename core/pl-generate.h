@@ -22,7 +22,9 @@ typedef struct {
 } PlGenerateOptions;
 
 PlScene *pl_generate      (const PlGenerateOptions *options, PlCatalog *catalog, GError **error);
-/* The department's tour: 1409 frames through both storeys. */
+/* The department's tour: 1409 frames through both storeys. Returns NULL
+ * when the scene is not a department (the cells the route visits by name,
+ * its stairwells and staircase are missing). */
 PlPath  *pl_generate_tour (const PlScene *department);
 
 G_END_DECLS

@@ -105,7 +105,10 @@ pl_mesh_bounds (const PlMesh *m)
 {
   PlBox3 b = pl_box3_empty ();
   for (guint i = 0; i < m->vertices.n; i++)
-    pl_box3_add (&b, pl_vec3 (m->vertices.v[i].position[0], m->vertices.v[i].position[1], m->vertices.v[i].position[2]));
+    {
+      const float *p = m->vertices.v[i].position;
+      pl_box3_add (&b, pl_vec3 (p[0], p[1], p[2]));
+    }
   return b;
 }
 

@@ -31,15 +31,17 @@ void   pl_mesh_append_transformed (PlMesh *dst, const PlMesh *src, PlVec3 scale,
 void   pl_mesh_append_affine (PlMesh *dst, const PlMesh *src, const double a[3][4]);
 PlBox3 pl_mesh_bounds       (const PlMesh *m);
 
-/* Primitive builders append to m with flat per-face normals. `rgba` is the colour. */
+/* Primitive builders append to m; `rgba` is the colour of every vertex. Boxes, quads and caps
+ * are flat-shaded, the curved sides of cylinders and spheres smooth-shaded. Box, cylinder,
+ * hcylinder and sphere are closed solids (see below). */
 void   pl_mesh_add_box      (PlMesh *m, PlVec3 min, PlVec3 max, const guint8 rgba[4]);
 /* Vertical cylinder (or cone frustum when r0 != r1) around (cx, cy) from z0 to z1, `segments` sides, capped.
  * z1 > z0; one radius may be 0 (a cone). 4·segments triangles (2·segments for a cone). */
 void   pl_mesh_add_cylinder (PlMesh *m, double cx, double cy, double z0, double z1,
                              double r0, double r1, guint segments, const guint8 rgba[4]);
-/* Horizontal cylinder along x or y (axis 0 = x, 1 = y), centre c, length len. */
+/* Horizontal cylinder along x or y (axis 0 = x, 1 = y), centre c, length len: 4·segments triangles. */
 void   pl_mesh_add_hcylinder (PlMesh *m, PlVec3 c, int axis, double len, double r, guint segments, const guint8 rgba[4]);
-/* UV sphere. */
+/* UV sphere, poles on the z axis: 2·slices·(stacks − 1) triangles. */
 void   pl_mesh_add_sphere   (PlMesh *m, PlVec3 c, double r, guint slices, guint stacks, const guint8 rgba[4]);
 /* A planar convex quad (CCW from the side its normal faces). */
 void   pl_mesh_add_quad     (PlMesh *m, PlVec3 a, PlVec3 b, PlVec3 c, PlVec3 d, const guint8 rgba[4]);

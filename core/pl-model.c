@@ -448,11 +448,15 @@ range_begin (PlRange *tris, PlRange *verts, const PlMesh *m)
   verts->first = m->vertices.n;
 }
 
+/* Closes a block: its ranges, and its triangles' owners and normals, done
+ * while its vertices are still in cache. */
 static void
-range_end (PlRange *tris, PlRange *verts, const PlMesh *m)
+range_end (PlModel *m, PlRange *tris, PlRange *verts, PlOwnerKind kind, guint index)
 {
-  tris->count = pl_mesh_n_triangles (m) - tris->first;
-  verts->count = m->vertices.n - verts->first;
+  tris->count = pl_mesh_n_triangles (&m->mesh) - tris->first;
+  verts->count = m->mesh.vertices.n - verts->first;
+  set_owners (m, *tris, kind, index);
+  compute_tri_normals (m, tris->first, tris->count);
 }
 
 /* Allocates an array for the model. The model of a big scene is hundreds of
@@ -483,8 +487,9 @@ big_alloc (gsize n, gsize size)
   return g_malloc (bytes);
 }
 
-/* Sizes the mesh once for everything that follows, so no block moves. */
-static void
+/* Sizes the mesh once for everything that follows, so no block moves, and
+ * returns the number of triangles reserved (an upper bound). */
+static gsize
 reserve_mesh (PlMesh *m, const PlScene *s, const PlModelBuilder *b)
 {
   gsize nv = b->pool.n, nt = 0;
@@ -516,8 +521,16 @@ reserve_mesh (PlMesh *m, const PlScene *s, const PlModelBuilder *b)
   m->indices.v = big_alloc (3 * nt, sizeof (guint32));
   m->indices.cap = (guint) MAX (3 * nt, 1);
   m->indices.n = 0;
+  return nt;
 }
 
+/* Builds the model of a finished scene (pl_scene_finish() called; the scene
+ * is only read). Returns a new model owned by the caller (pl_model_free()),
+ * never NULL for a non-NULL scene. Architecture is grouped per cell in cell
+ * order, then door leaves per opening, then objects per object; the output
+ * depends on nothing but the scene, so the same scene always gives the same
+ * bytes. Geometry decisions (which side of a cell edge a vertex lies on) are
+ * exact; see pl-model-walls.c for the one rounding tolerance. */
 PlModel *
 pl_model_build (const PlScene *s)
 {
@@ -538,7 +551,9 @@ pl_model_build (const PlScene *s)
   builder_init (&b, s);
   for (guint w = 0; w < s->walls.n; w++)
     _pl_model_add_wall (&b, w);
-  reserve_mesh (&m->mesh, s, &b);
+  gsize nt_max = reserve_mesh (&m->mesh, s, &b);
+  m->owners = big_alloc (nt_max, sizeof (PlTriOwner));
+  m->tri_normals = big_alloc (3 * nt_max, sizeof (float));
 
   /* Group the pieces by cell, keeping generation order within a cell
    * (a stable counting sort), so the output never depends on anything but
@@ -571,7 +586,7 @@ pl_model_build (const PlScene *s)
         add_cap (&m->mesh, cell, zf, FALSE);
       if (ok && cell->has_ceiling)
         add_cap (&m->mesh, cell, zc, TRUE);
-      range_end (&m->cell_tris[c], &m->cell_verts[c], &m->mesh);
+      range_end (m, &m->cell_tris[c], &m->cell_verts[c], PL_OWNER_CELL, c);
       m->cell_blocks[c].min = pl_vec3 (cell->bounds.min.x, cell->bounds.min.y, zf);
       m->cell_blocks[c].max = pl_vec3 (cell->bounds.max.x, cell->bounds.max.y, zc);
     }
@@ -584,7 +599,7 @@ pl_model_build (const PlScene *s)
     {
       range_begin (&m->door_tris[i], &m->door_verts[i], &m->mesh);
       add_door_leaf (&m->mesh, s, i);
-      range_end (&m->door_tris[i], &m->door_verts[i], &m->mesh);
+      range_end (m, &m->door_tris[i], &m->door_verts[i], PL_OWNER_DOOR, i);
     }
   m->n_door_triangles = pl_mesh_n_triangles (&m->mesh) - m->n_arch_triangles;
 
@@ -592,20 +607,10 @@ pl_model_build (const PlScene *s)
     {
       range_begin (&m->object_tris[i], &m->object_verts[i], &m->mesh);
       add_object (&m->mesh, s, i);
-      range_end (&m->object_tris[i], &m->object_verts[i], &m->mesh);
+      range_end (m, &m->object_tris[i], &m->object_verts[i], PL_OWNER_OBJECT, i);
     }
   guint nt = pl_mesh_n_triangles (&m->mesh);
   m->n_object_triangles = nt - m->n_arch_triangles - m->n_door_triangles;
-
-  m->owners = big_alloc (nt, sizeof (PlTriOwner));
-  m->tri_normals = big_alloc (3 * (gsize) nt, sizeof (float));
-  for (guint c = 0; c < nc; c++)
-    set_owners (m, m->cell_tris[c], PL_OWNER_CELL, c);
-  for (guint i = 0; i < s->openings.n; i++)
-    set_owners (m, m->door_tris[i], PL_OWNER_DOOR, i);
-  for (guint i = 0; i < s->objects.n; i++)
-    set_owners (m, m->object_tris[i], PL_OWNER_OBJECT, i);
-  compute_tri_normals (m, 0, nt);
   return m;
 }
 
@@ -636,6 +641,8 @@ replace_block (PlModel *m, PlRange tris, PlRange verts, const PlMesh *fresh)
 {
   if (fresh->vertices.n != verts.count || pl_mesh_n_triangles (fresh) != tris.count)
     return FALSE;
+  if (verts.count == 0)
+    return TRUE;
   memcpy (&m->mesh.vertices.v[verts.first], fresh->vertices.v, verts.count * sizeof (PlVertex));
   guint32 *dst = &m->mesh.indices.v[3 * tris.first];
   for (guint i = 0; i < 3 * tris.count; i++)
@@ -644,6 +651,10 @@ replace_block (PlModel *m, PlRange tris, PlRange verts, const PlMesh *fresh)
   return TRUE;
 }
 
+/* Rewrites object `object`'s vertices, indices and triangle normals in place
+ * from its current transform. The object must keep the type the model was
+ * built with (same vertex and triangle counts); otherwise a critical is
+ * raised, the model is left untouched and must be rebuilt. */
 void
 pl_model_update_object (PlModel *m, const PlScene *s, guint object)
 {
@@ -656,6 +667,9 @@ pl_model_update_object (PlModel *m, const PlScene *s, guint object)
   pl_mesh_clear (&fresh);
 }
 
+/* Rewrites the leaf of door `opening` for its current open state (the leaf's
+ * counts never depend on the state). For a window, which has no leaf, this
+ * does nothing. */
 void
 pl_model_update_door (PlModel *m, const PlScene *s, guint opening)
 {

@@ -41,7 +41,17 @@ _pl_convex_hull (const PlVec2 *p, guint n, PlVec2 *out)
   PlVec2 stack_pts[64];
   PlVec2 *s = n <= G_N_ELEMENTS (stack_pts) ? stack_pts : g_new (PlVec2, n);
   memcpy (s, p, n * sizeof *p);
-  qsort (s, n, sizeof *s, cmp_xy);
+  if (n <= 32)
+    /* Small sets (the usual case): insertion sort beats qsort's overhead. */
+    for (guint i = 1; i < n; i++)
+      for (guint j = i; j > 0 && cmp_xy (&s[j], &s[j - 1]) < 0; j--)
+        {
+          PlVec2 t = s[j];
+          s[j] = s[j - 1];
+          s[j - 1] = t;
+        }
+  else
+    qsort (s, n, sizeof *s, cmp_xy);
   guint m = 0;
   /* Drop exact duplicates first so a single repeated point gives a one-point hull. */
   guint u = 1;
@@ -85,36 +95,74 @@ all_right (PlVec2 a, PlVec2 b, const PlVec2 *q, guint n)
 }
 
 /* Some line through an edge of hull h (size nh) keeps h on its closed left
- * and all of q on its closed right. A segment hull is tried both ways. */
+ * and all of q on its closed right; it is written to e[0]→e[1]. A segment
+ * hull is tried both ways. */
 static gboolean
-edge_separates (const PlVec2 *h, guint nh, const PlVec2 *q, guint nq)
+edge_separates (const PlVec2 *h, guint nh, const PlVec2 *q, guint nq, PlVec2 *e)
 {
   if (nh == 2)
-    return all_right (h[0], h[1], q, nq) || all_right (h[1], h[0], q, nq);
+    {
+      for (guint k = 0; k < 2; k++)
+        if (all_right (h[k], h[1 - k], q, nq))
+          {
+            e[0] = h[k], e[1] = h[1 - k];
+            return TRUE;
+          }
+      return FALSE;
+    }
   for (guint i = 0; i < nh; i++)
     if (all_right (h[i], h[(i + 1) % nh], q, nq))
-      return TRUE;
+      {
+        e[0] = h[i], e[1] = h[(i + 1) % nh];
+        return TRUE;
+      }
   return FALSE;
 }
 
 gboolean
-_pl_stab_feasible (const PlVec2 *L, guint nl, const PlVec2 *R, guint nr, PlVec2 *scratch)
+_pl_stab_separable_hulls (const PlVec2 *hl, guint nhl, const PlVec2 *hr, guint nhr, PlVec2 *line)
 {
-  if (nl == 0 || nr == 0)
-    return TRUE;
-  PlVec2 *hl = scratch, *hr = scratch + 2 * nl + 2;
-  guint nhl = _pl_convex_hull (L, nl, hl);
-  guint nhr = _pl_convex_hull (R, nr, hr);
-  if (nhl == 1 && nhr == 1)
-    return TRUE;
+  PlVec2 e[2];
+  gboolean ok = FALSE;
+  if (nhl == 0 || nhr == 0)
+    {
+      e[0] = nhl ? hl[0] : nhr ? hr[0] : pl_vec2 (0, 0);
+      e[1] = pl_vec2 (e[0].x + 1, e[0].y);
+      ok = TRUE;
+    }
+  else if (nhl == 1 && nhr == 1)
+    {
+      /* Through r, turned clockwise from the direction to l: l on the left. */
+      PlVec2 d = pl_vec2_sub (hl[0], hr[0]);
+      if (d.x == 0 && d.y == 0)
+        d = pl_vec2 (0, -1);
+      e[0] = hr[0];
+      e[1] = pl_vec2 (hr[0].x + d.y, hr[0].y - d.x);
+      ok = TRUE;
+    }
   /* An edge u→w of H(L) with H(L) on its left: R must be on its closed right.
    * An edge u→w of H(R) with H(R) on its left: L must be on its closed right;
    * the reversed line w→u then has L on the left and R on the right. */
-  if (nhl >= 2 && edge_separates (hl, nhl, hr, nhr))
-    return TRUE;
-  if (nhr >= 2 && edge_separates (hr, nhr, hl, nhl))
-    return TRUE;
-  return FALSE;
+  else if (nhl >= 2 && edge_separates (hl, nhl, hr, nhr, e))
+    ok = TRUE;
+  else if (nhr >= 2 && edge_separates (hr, nhr, hl, nhl, e))
+    {
+      PlVec2 t = e[0];
+      e[0] = e[1], e[1] = t;
+      ok = TRUE;
+    }
+  if (ok && line)
+    line[0] = e[0], line[1] = e[1];
+  return ok;
+}
+
+gboolean
+_pl_stab_feasible (const PlVec2 *L, guint nl, const PlVec2 *R, guint nr, PlVec2 *scratch, PlVec2 *line)
+{
+  PlVec2 *hl = scratch, *hr = scratch + 2 * nl + 2;
+  guint nhl = _pl_convex_hull (L, nl, hl);
+  guint nhr = _pl_convex_hull (R, nr, hr);
+  return _pl_stab_separable_hulls (hl, nhl, hr, nhr, line);
 }
 
 /* The set of lines stabbing (L, R) is connected, so one of them meets the
@@ -124,21 +172,27 @@ _pl_stab_feasible (const PlVec2 *L, guint nl, const PlVec2 *R, guint nr, PlVec2 
  * lines inside the set must cross g. Each half is a stabbing test with that
  * vertex added to R, or to L. */
 gboolean
-_pl_stab_meets_polygon (PlVec2 *L, guint nl, PlVec2 *R, guint nr,
+_pl_stab_meets_polygon (const PlVec2 *L, guint nl, const PlVec2 *R, guint nr,
                         const PlVec2 *g, guint ng, PlVec2 *scratch)
 {
+  /* Hulls of L and R once; each vertex of g is then added to one of them. */
+  PlVec2 *hl = scratch, *hr = hl + 2 * nl + 3, *h2 = hr + 2 * nr + 3;
+  guint nhl = _pl_convex_hull (L, nl, hl);
+  guint nhr = _pl_convex_hull (R, nr, hr);
   gboolean right = FALSE;
   for (guint j = 0; j < ng && !right; j++)
     {
-      R[nr] = g[j];
-      right = _pl_stab_feasible (L, nl, R, nr + 1, scratch);
+      hr[nhr] = g[j];
+      guint n2 = _pl_convex_hull (hr, nhr + 1, h2);
+      right = _pl_stab_separable_hulls (hl, nhl, h2, n2, NULL);
     }
   if (!right)
     return FALSE;
   for (guint j = 0; j < ng; j++)
     {
-      L[nl] = g[j];
-      if (_pl_stab_feasible (L, nl + 1, R, nr, scratch))
+      hl[nhl] = g[j];
+      guint n2 = _pl_convex_hull (hl, nhl + 1, h2);
+      if (_pl_stab_separable_hulls (h2, n2, hr, nhr, NULL))
         return TRUE;
     }
   return FALSE;

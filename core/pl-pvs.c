@@ -50,6 +50,8 @@ typedef struct {
   guint k;              /* next portal of the cell to try */
   guint base;           /* first constraint of the current sequence */
   gboolean pushed;      /* this frame added one (L, R) pair */
+  guint hull;           /* its sequence's hulls in Ctx.hulls: H(L) then H(R) */
+  guint nhl, nhr;
 } Frame;
 
 typedef struct {
@@ -62,7 +64,9 @@ typedef struct {
   PL_ARRAY (PlVec2) R;
   PL_ARRAY (PlVec2) scratch;
   PL_ARRAY (Frame) stack;
+  PL_ARRAY (PlVec2) hulls;  /* a stack: the hulls of every frame's sequence */
   guint8   *on_path;
+  guint64   n_sequences, n_rejected, n_object_tests;   /* for the debug log */
 } Ctx;
 
 static void
@@ -123,6 +127,7 @@ ctx_clear (Ctx *c)
   PL_ARRAY_CLEAR (c->R);
   PL_ARRAY_CLEAR (c->scratch);
   PL_ARRAY_CLEAR (c->stack);
+  PL_ARRAY_CLEAR (c->hulls);
 }
 
 /* Left and right endpoints of `portal` for a line travelling from cell `from`
@@ -166,17 +171,61 @@ add_all_objects (const Ctx *c, guint cell, PlBitset *objects)
 }
 
 static void
-push_frame (Ctx *c, guint cell, guint base, gboolean pushed)
+push_frame (Ctx *c, guint cell, guint base, gboolean pushed, guint hull, guint nhl, guint nhr)
 {
   Frame *f = PL_ARRAY_PUSH (c->stack);
   f->cell = cell;
   f->k = 0;
   f->base = base;
   f->pushed = pushed;
+  f->hull = hull;
+  f->nhl = nhl;
+  f->nhr = nhr;
   c->on_path[cell] = 1;
 }
 
-/* The depth-first search from one source cell. */
+/* Does some line stabbing the sequence L, R [base, base + n) meet the bound
+ * g? First the line the stabbing test found (if it crosses g: yes), then
+ * the first and last portals alone (if no line through both meets g: no),
+ * and only then the whole exact test. */
+static gboolean
+object_seen (Ctx *c, guint base, guint n, PlVec2 *hl, guint nhl, PlVec2 *hr, guint nhr,
+             const PlVec2 *line, const PlVec2 *g, guint ng)
+{
+  gboolean left = FALSE, right = FALSE;
+  for (guint j = 0; j < ng; j++)
+    {
+      int o = pl_orient2d (line[0], line[1], g[j]);
+      left = left || o >= 0;
+      right = right || o <= 0;
+    }
+  if (left && right)
+    return TRUE;
+  if (n > 2)
+    {
+      PlVec2 L2[3] = { c->L.v[base], c->L.v[base + n - 1] }, R2[3] = { c->R.v[base], c->R.v[base + n - 1] };
+      if (!_pl_stab_meets_polygon (L2, 2, R2, 2, g, ng, c->scratch.v))
+        return FALSE;
+    }
+  /* Stabbing depends only on the convex hulls of L and R. */
+  return _pl_stab_meets_polygon (hl, nhl, hr, nhr, g, ng, c->scratch.v);
+}
+
+/* Reserves room for two hulls of up to `need` points each (plus one spare
+ * point each, for the object tests) on top of the hull stack; returns the offset. */
+static guint
+hull_room (Ctx *c, guint need)
+{
+  guint top = c->stack.n ? c->stack.v[c->stack.n - 1].hull + c->stack.v[c->stack.n - 1].nhl +
+                           c->stack.v[c->stack.n - 1].nhr + 2 : 0;
+  c->hulls.v = pl_array_reserve (c->hulls.v, &c->hulls.cap, top + 4 * need + 8, sizeof (PlVec2));
+  return top;
+}
+
+/* The depth-first search from one source cell. Each frame keeps the convex
+ * hulls of its sequence's left and right endpoints, so extending the
+ * sequence by one portal costs a hull of (hull + 1 point), not of the whole
+ * sequence. */
 static void
 compute_source (Ctx *c, guint src, PlBitset *cells, PlBitset *objects)
 {
@@ -185,7 +234,7 @@ compute_source (Ctx *c, guint src, PlBitset *cells, PlBitset *objects)
   add_all_objects (c, src, objects);
   c->L.n = c->R.n = 0;
   c->stack.n = 0;
-  push_frame (c, src, 0, FALSE);
+  push_frame (c, src, 0, FALSE, 0, 0, 0);
   while (c->stack.n > 0)
     {
       Frame *f = &c->stack.v[c->stack.n - 1];
@@ -208,20 +257,37 @@ compute_source (Ctx *c, guint src, PlBitset *cells, PlBitset *objects)
         {
           pl_bitset_set (cells, other);
           add_all_objects (c, other, objects);
-          push_frame (c, other, c->L.n, FALSE);
+          guint top = hull_room (c, 1);
+          push_frame (c, other, c->L.n, FALSE, top, 0, 0);
           continue;
         }
       reserve (c);
       PlVec2 l, r;
       portal_ends (c, p, from, &l, &r);
+      /* New hulls: the frame's hulls plus the new endpoints. */
+      guint fh = f->hull, fnl = f->nhl, fnr = f->nhr;
+      guint top = hull_room (c, MAX (fnl, fnr) + 1);
+      c->scratch.v = pl_array_reserve (c->scratch.v, &c->scratch.cap, 4 * (fnl + fnr) + 16, sizeof (PlVec2));
+      PlVec2 *pts = c->scratch.v;
+      memcpy (pts, c->hulls.v + fh, fnl * sizeof (PlVec2));
+      pts[fnl] = l;
+      PlVec2 *hl = c->hulls.v + top;
+      guint nhl = _pl_convex_hull (pts, fnl + 1, hl);
+      memcpy (pts, c->hulls.v + fh + fnl + 1, fnr * sizeof (PlVec2));
+      pts[fnr] = r;
+      PlVec2 *hr = hl + nhl + 1;
+      guint nhr = _pl_convex_hull (pts, fnr + 1, hr);
+      c->n_sequences++;
+      PlVec2 line[2];
+      c->scratch.v = pl_array_reserve (c->scratch.v, &c->scratch.cap, 4 * (nhl + nhr) + 16, sizeof (PlVec2));
+      if (!_pl_stab_separable_hulls (hl, nhl, hr, nhr, line))
+        {
+          c->n_rejected++;
+          continue;
+        }
       c->L.v[c->L.n++] = l;
       c->R.v[c->R.n++] = r;
       guint n = c->L.n - base;
-      if (!_pl_stab_feasible (c->L.v + base, n, c->R.v + base, n, c->scratch.v))
-        {
-          c->L.n--, c->R.n--;
-          continue;
-        }
       pl_bitset_set (cells, other);
       const PlCell *oc = &s->cells.v[other];
       for (guint k = 0; k < oc->objects.n; k++)
@@ -229,11 +295,12 @@ compute_source (Ctx *c, guint src, PlBitset *cells, PlBitset *objects)
           guint o = oc->objects.v[k];
           if (o >= objects->n_bits || pl_bitset_get (objects, o))
             continue;
-          if (_pl_stab_meets_polygon (c->L.v + base, n, c->R.v + base, n,
-                                      &c->bound[o * (OCTAGON + 4)], c->bound_n[o], c->scratch.v))
+          c->n_object_tests++;
+          if (object_seen (c, base, n, hl, nhl, hr, nhr, line, &c->bound[o * (OCTAGON + 4)], c->bound_n[o]))
             pl_bitset_set (objects, o);
         }
-      push_frame (c, other, base, TRUE);
+      /* Frame layout: H(L) at top, one spare, H(R), one spare. */
+      push_frame (c, other, base, TRUE, top, nhl, nhr);
     }
 }
 
@@ -269,6 +336,9 @@ pl_pvs_compute (const PlScene *scene, PlPvsProgress progress, gpointer user_data
       if (progress)
         progress ((double) (i + 1) / pvs->n_cells, user_data);
     }
+  g_debug ("PVS of %u cells: %" G_GUINT64_FORMAT " sequences tested, %" G_GUINT64_FORMAT
+           " not stabbable, %" G_GUINT64_FORMAT " object tests", pvs->n_cells, c.n_sequences, c.n_rejected,
+           c.n_object_tests);
   ctx_clear (&c);
   pvs->ns = (guint64) (g_get_monotonic_time () - t0) * 1000;
   return pvs;

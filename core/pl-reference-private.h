@@ -14,7 +14,9 @@ enum { REF_SEG_OCCLUDER, REF_SEG_STAIR };
 /* A segment of one storey's plan. Occluders are edges of solid rectangles,
  * counter-clockwise: the solid is on the left, the side they occlude from is
  * the right. Stair segments are the counter-clockwise edges of a stair
- * cell's polygon (interior on the left); tag = 2 * portal + side. After
+ * cell's polygon (interior on the left); tag = 2 * portal + side. An
+ * occluder's tag is 1 + the index of its solid in the storey's rects (0 for
+ * two-sided segments of walls without thickness). After
  * splitting no two segments of a storey cross at interior points. */
 typedef struct {
   PlVec2 a, b;
@@ -22,8 +24,11 @@ typedef struct {
   guint  tag;
 } RefSeg;
 
+typedef struct { PlVec2 p[4]; } RefRect;
+
 typedef struct {
   PL_ARRAY (RefSeg) segs;
+  PL_ARRAY (RefRect) rects;   /* the solids; an occluder's tag is its rect + 1 */
 } RefStorey;
 
 /* A segment as one view sees it: eye-relative, s clockwise of e. */
@@ -100,6 +105,7 @@ struct _PlReference {
   /* scratch for checks */
   PlBitset  poly_bits;              /* triangles listed by the set under check */
   PlBitset  poly_objects;           /* objects with a listed triangle */
+  PlBitset  truth_tri_objects;      /* objects with a truly visible triangle */
   gint      last_piece[REF_MAX_LAYERS];
   PL_ARRAY (PlVec2) tmp;
 };

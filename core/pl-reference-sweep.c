@@ -44,8 +44,12 @@ add_rect (RefStorey *st, PlVec2 o, PlVec2 d, PlVec2 n, double u0, double u1, dou
   for (int k = 0; k < 4; k++)
     p[k] = pl_vec2 (o.x + d.x * uu[k] + n.x * vv[k], o.y + d.y * uu[k] + n.y * vv[k]);
   if (v > 0)
-    for (int k = 0; k < 4; k++)
-      add_seg (st, p[k], p[(k + 1) % 4], REF_SEG_OCCLUDER, 0);
+    {
+      RefRect *r = PL_ARRAY_PUSH (st->rects);
+      memcpy (r->p, p, sizeof p);
+      for (int k = 0; k < 4; k++)
+        add_seg (st, p[k], p[(k + 1) % 4], REF_SEG_OCCLUDER, st->rects.n);
+    }
   else
     {
       /* No thickness: a two-sided segment. */
@@ -218,7 +222,10 @@ static void
 free_storeys (PlReference *ref)
 {
   for (guint i = 0; i < ref->n_storeys; i++)
-    PL_ARRAY_CLEAR (ref->storeys[i].segs);
+    {
+      PL_ARRAY_CLEAR (ref->storeys[i].segs);
+      PL_ARRAY_CLEAR (ref->storeys[i].rects);
+    }
   g_clear_pointer (&ref->storeys, g_free);
   ref->n_storeys = 0;
 }
@@ -619,9 +626,26 @@ gather_segments (PlReference *ref)
         continue;
       done[n_done++] = st;
       const RefStorey *rs = &ref->storeys[st];
+      /* On another storey than the eye's, a solid standing where the eye is
+       * in plan is not one the eye stands in: it stays opaque, so its edges
+       * that turn their backs on the eye occlude too. */
+      guint inside[8], n_inside = 0;
+      if (st != ref->layers[0].storey)
+        for (guint k = 0; k < rs->rects.n && n_inside < G_N_ELEMENTS (inside); k++)
+          if (pl_convex_contains (rs->rects.v[k].p, 4, ref->eye) >= 0)
+            inside[n_inside++] = k + 1;
       for (guint i = 0; i < rs->segs.n; i++)
         {
           const RefSeg *g = &rs->segs.v[i];
+          if (n_inside > 0 && g->kind == REF_SEG_OCCLUDER && pl_orient2d (g->a, g->b, ref->eye) > 0)
+            {
+              gboolean mine = FALSE;
+              for (guint k = 0; k < n_inside; k++)
+                mine = mine || inside[k] == g->tag;
+              if (mine)
+                add_view_seg (ref, g->a, g->b, st, g->kind, g->tag);
+              continue;
+            }
           if (g->kind == REF_SEG_STAIR)
             {
               gboolean wanted = FALSE;

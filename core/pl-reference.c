@@ -21,6 +21,7 @@ pl_reference_new (const PlScene *scene, const PlModel *model)
   ref->model = model;
   pl_bitset_init (&ref->poly_bits, pl_model_n_triangles (model));
   pl_bitset_init (&ref->poly_objects, scene->objects.n);
+  pl_bitset_init (&ref->truth_tri_objects, scene->objects.n);
   return ref;
 }
 
@@ -30,7 +31,10 @@ pl_reference_free (PlReference *ref)
   if (ref == NULL)
     return;
   for (guint i = 0; i < ref->n_storeys; i++)
-    PL_ARRAY_CLEAR (ref->storeys[i].segs);
+    {
+      PL_ARRAY_CLEAR (ref->storeys[i].segs);
+      PL_ARRAY_CLEAR (ref->storeys[i].rects);
+    }
   g_free (ref->storeys);
   g_free (ref->object_hull);
   g_free (ref->object_hull_start);
@@ -41,6 +45,7 @@ pl_reference_free (PlReference *ref)
   PL_ARRAY_CLEAR (ref->tmp);
   pl_bitset_clear (&ref->poly_bits);
   pl_bitset_clear (&ref->poly_objects);
+  pl_bitset_clear (&ref->truth_tri_objects);
   g_free (ref);
 }
 
@@ -139,10 +144,18 @@ prepare_hulls (PlReference *ref)
 
 /* ---- queries ---- */
 
-/* TRUE when the convex polygon q[0..nq) (eye-relative, any size >= 1,
- * possibly degenerate) comes within eps of the convex piece. */
-static gboolean
-clip_meets (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, double eps)
+/* How a shape meets the region (see pl-reference.h):
+ * AREAL: its interior overlaps the region's, by at least eps (clipped
+ * against each piece shrunk by eps; touching along an edge or at a point,
+ * which no pixel can show, is not meeting);
+ * CLOSED: it comes within eps of the closed region (vertical faces, which
+ * lie along the region's boundary where they occlude). On the near side of a
+ * stair layer both ask for eps past the entry line: the rays go on over the
+ * other storey from where they enter, exclusive. */
+enum { MEET_AREAL, MEET_CLOSED };
+
+static guint
+clip_piece (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, double slack_eps, PlVec2 **res)
 {
   guint cap = nq + 8;
   ref->tmp.v = pl_array_reserve (ref->tmp.v, &ref->tmp.cap, 2 * cap, sizeof (PlVec2));
@@ -155,11 +168,7 @@ clip_meets (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, 
       double len = sqrt (pl_vec2_dot (e, e));
       if (!(len > 0))
         continue;
-      /* Near side of a stair layer (edge 3 of a quadrilateral): the rays go on
-       * over the other storey from where they enter, exclusive, so a shape
-       * must reach eps past the entry line; everything else gets eps of
-       * slack towards visible. */
-      double slack = (piece->n == 4 && k == 3 ? -eps : eps) * len;
+      double slack = (piece->n == 4 && k == 3 ? -fabs (slack_eps) : slack_eps) * len;
       guint m = 0;
       for (guint i = 0; i < n; i++)
         {
@@ -175,7 +184,31 @@ clip_meets (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, 
       a = b, b = t;
       n = m;
     }
-  return n > 0;
+  *res = a;
+  return n;
+}
+
+static gboolean
+clip_meets (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, double eps, int mode)
+{
+  PlVec2 *res;
+  if (mode == MEET_AREAL)
+    return clip_piece (ref, q, nq, piece, -eps, &res) > 0;
+  if (clip_piece (ref, q, nq, piece, 0, &res) > 0)
+    return TRUE;
+  if (piece->n == 4)
+    return FALSE;
+  /* Within eps of a layer-0 piece: point-to-edge distances both ways. */
+  double e2 = eps * eps;
+  for (guint i = 0; i < nq; i++)
+    for (guint k = 0; k < piece->n; k++)
+      if (pl_point_segment_dist2 (piece->v[k], piece->v[(k + 1) % piece->n], q[i]) <= e2)
+        return TRUE;
+  for (guint k = 0; k < piece->n; k++)
+    for (guint i = 0; i < nq; i++)
+      if (pl_point_segment_dist2 (q[i], q[(i + 1) % nq], piece->v[k]) <= e2)
+        return TRUE;
+  return FALSE;
 }
 
 /* The pieces of layer li whose angular range may overlap [lo, hi]. */
@@ -242,14 +275,14 @@ query_init (PlReference *ref, const PlVec2 *p, guint n, double eps, PlVec2 *q, Q
 }
 
 static gboolean
-query_layer (PlReference *ref, const Query *qu, guint li, double eps)
+query_layer (PlReference *ref, const Query *qu, guint li, double eps, int mode)
 {
   guint f, l;
   if (qu->wrap)
     {
       f = ref->layer_first[li], l = ref->layer_first[li + 1];
       for (guint k = f; k < l; k++)
-        if (clip_meets (ref, qu->q, qu->n, &ref->pieces.v[k], eps))
+        if (clip_meets (ref, qu->q, qu->n, &ref->pieces.v[k], eps, mode))
           return TRUE;
       return FALSE;
     }
@@ -259,15 +292,15 @@ query_layer (PlReference *ref, const Query *qu, guint li, double eps)
       double lo = qu->lo + shift * 2 * G_PI, hi = qu->hi + shift * 2 * G_PI;
       layer_range (ref, li, lo, hi, &f, &l);
       for (guint k = f; k < l; k++)
-        if (clip_meets (ref, qu->q, qu->n, &ref->pieces.v[k], eps))
+        if (clip_meets (ref, qu->q, qu->n, &ref->pieces.v[k], eps, mode))
           return TRUE;
     }
   return FALSE;
 }
 
-/* TRUE when the convex polygon p[0..n) of `storey` meets the region within eps. */
+/* TRUE when the convex polygon p[0..n) of `storey` meets the region (mode as above). */
 static gboolean
-meets_storey (PlReference *ref, const PlVec2 *p, guint n, guint storey, double eps)
+meets_storey (PlReference *ref, const PlVec2 *p, guint n, guint storey, double eps, int mode)
 {
   PlVec2 stack_q[32];
   PlVec2 *q = n <= G_N_ELEMENTS (stack_q) ? stack_q : g_new (PlVec2, n);
@@ -276,7 +309,7 @@ meets_storey (PlReference *ref, const PlVec2 *p, guint n, guint storey, double e
   gboolean hit = FALSE;
   for (guint li = 0; li < ref->n_layers && !hit; li++)
     if (ref->layers[li].storey == storey)
-      hit = query_layer (ref, &qu, li, eps);
+      hit = query_layer (ref, &qu, li, eps, mode);
   if (q != stack_q)
     g_free (q);
   return hit;
@@ -315,24 +348,59 @@ inside_first_layer (PlReference *ref, const PlVec2 *p, guint n, double eps)
 }
 
 static void
-tri_points (const PlModel *m, guint t, PlVec2 *p, PlVec3 *v0)
+tri_points (const PlModel *m, guint t, PlVec2 *p, PlVec3 *v)
 {
   for (guint k = 0; k < 3; k++)
     {
       const float *pos = m->mesh.vertices.v[m->mesh.indices.v[3 * t + k]].position;
       p[k] = pl_vec2 (pos[0], pos[1]);
-      if (k == 0)
-        *v0 = pl_vec3 (pos[0], pos[1], pos[2]);
+      v[k] = pl_vec3 (pos[0], pos[1], pos[2]);
     }
 }
 
-/* The eye is not strictly behind the triangle's plane (within eps_tri). */
+/* The eye is not strictly behind the triangle's plane: its signed distance
+ * to the plane through the three (float) vertices, with the normal of their
+ * counter-clockwise order computed in double, is at least -eps_tri. */
 static gboolean
-tri_faces_eye (const PlReference *ref, guint t, PlVec3 v0)
+tri_faces_eye (const PlReference *ref, const PlVec3 *v)
 {
-  const float *n = &ref->model->tri_normals[3 * t];
-  PlVec3 d = pl_vec3_sub (ref->eye3, v0);
-  return n[0] * d.x + n[1] * d.y + n[2] * d.z >= -ref->eps_tri;
+  PlVec3 n = pl_vec3_cross (pl_vec3_sub (v[1], v[0]), pl_vec3_sub (v[2], v[0]));
+  double len = sqrt (pl_vec3_dot (n, n));
+  if (!(len > 0))
+    return TRUE;
+  return pl_vec3_dot (n, pl_vec3_sub (ref->eye3, v[0])) >= -ref->eps_tri * len;
+}
+
+/* Whether triangle t's plan projection meets the region: a vertical face
+ * projects to a segment, tested CLOSED after shortening it by 4 eps at each
+ * end (so a face hidden inside a solid does not count for touching the
+ * region at its end); any other triangle is AREAL. */
+static gboolean
+tri_meets (PlReference *ref, const PlVec2 *p, guint storey)
+{
+  double eps = ref->eps_tri;
+  double area2 = fabs (pl_vec2_cross (pl_vec2_sub (p[1], p[0]), pl_vec2_sub (p[2], p[0])));
+  double longest = 0;
+  guint ia = 0, ib = 1;
+  for (guint i = 0; i < 3; i++)
+    {
+      double d = pl_vec2_dot (pl_vec2_sub (p[(i + 1) % 3], p[i]), pl_vec2_sub (p[(i + 1) % 3], p[i]));
+      if (d > longest)
+        longest = d, ia = i, ib = (i + 1) % 3;
+    }
+  longest = sqrt (longest);
+  if (area2 > 2 * eps * longest)
+    return meets_storey (ref, p, 3, storey, eps, MEET_AREAL);
+  PlVec2 seg[2];
+  if (longest > 8 * eps)
+    {
+      PlVec2 d = pl_vec2_scale (pl_vec2_sub (p[ib], p[ia]), 4 * eps / longest);
+      seg[0] = pl_vec2_add (p[ia], d);
+      seg[1] = pl_vec2_sub (p[ib], d);
+    }
+  else
+    seg[0] = seg[1] = pl_vec2_lerp (p[ia], p[ib], 0.5);
+  return meets_storey (ref, seg, 2, storey, eps, MEET_CLOSED);
 }
 
 static void
@@ -341,11 +409,11 @@ add_triangles (PlReference *ref, PlRange r, guint storey, gboolean inside, PlRef
   for (guint t = r.first; t < r.first + r.count; t++)
     {
       PlVec2 p[3];
-      PlVec3 v0;
-      tri_points (ref->model, t, p, &v0);
-      if (!tri_faces_eye (ref, t, v0))
+      PlVec3 v[3];
+      tri_points (ref->model, t, p, v);
+      if (!tri_faces_eye (ref, v))
         continue;
-      if (!inside && !meets_storey (ref, p, 3, storey, ref->eps_tri))
+      if (!inside && !tri_meets (ref, p, storey))
         continue;
       pl_bitset_set (&out->triangle_bits, t);
       PL_ARRAY_APPEND (out->triangles, t);
@@ -389,9 +457,9 @@ pl_reference_run (PlReference *ref, const PlView *view, PlReferenceResult *out)
       const PlCell *cell = &s->cells.v[c];
       if (!storey_in_view (ref, cell->storey))
         continue;
-      if (meets_storey (ref, cell->polygon.v, cell->polygon.n, cell->storey, ref->eps_geom))
+      if (meets_storey (ref, cell->polygon.v, cell->polygon.n, cell->storey, ref->eps_geom, MEET_AREAL))
         pl_bitset_set (&out->cells, c);
-      else if (!meets_storey (ref, cell->polygon.v, cell->polygon.n, cell->storey, ref->eps_tri))
+      else if (!meets_storey (ref, cell->polygon.v, cell->polygon.n, cell->storey, ref->eps_tri, MEET_CLOSED))
         continue;
       add_triangles (ref, m->cell_tris[c], cell->storey, FALSE, out);
     }
@@ -416,7 +484,7 @@ pl_reference_run (PlReference *ref, const PlView *view, PlReferenceResult *out)
         }
       hull.v = pl_array_reserve (hull.v, &hull.cap, 2 * pts.n + 1, sizeof (PlVec2));
       guint nh = _pl_convex_hull (pts.v, pts.n, hull.v);
-      if (!meets_storey (ref, hull.v, nh, storey, ref->eps_tri))
+      if (!meets_storey (ref, hull.v, nh, storey, ref->eps_tri, MEET_AREAL))
         continue;
       pl_bitset_set (&out->doors, i);
       add_triangles (ref, m->door_tris[i], storey, FALSE, out);
@@ -443,7 +511,7 @@ pl_reference_run (PlReference *ref, const PlView *view, PlReferenceResult *out)
       hb.min.x -= ref->eps_tri, hb.min.y -= ref->eps_tri, hb.max.x += ref->eps_tri, hb.max.y += ref->eps_tri;
       if (nh == 0 || (!w->full && !pl_wedge_meets_box (w, &hb) && !pl_wedge_meets_box (w, &box)))
         continue;
-      if (!meets_storey (ref, h, nh, ob->storey, ref->eps_geom))
+      if (!meets_storey (ref, h, nh, ob->storey, ref->eps_geom, MEET_AREAL))
         continue;
       pl_bitset_set (&out->objects, o);
       out->n_objects++;
@@ -498,8 +566,20 @@ pl_reference_check (PlReference *ref, const PlReferenceResult *truth, const PlVi
 
   out->visible_objects = truth->n_objects;
   out->visible_triangles = truth->triangles.n;
+  /* A polygon-level set answers for triangles: an object none of whose
+   * triangles is truly visible (its hull meets the region, but every face
+   * that does is turned away) needs drawing only at object level. */
+  pl_bitset_reset (&ref->truth_tri_objects);
+  if (set->polygon_level)
+    for (guint k = 0; k < truth->triangles.n; k++)
+      {
+        PlTriOwner ow = m->owners[truth->triangles.v[k]];
+        if (ow.kind == PL_OWNER_OBJECT && ow.index < ref->truth_tri_objects.n_bits)
+          pl_bitset_set (&ref->truth_tri_objects, ow.index);
+      }
   for (guint o = 0; o < truth->objects.n_bits; o++)
-    if (pl_bitset_get (&truth->objects, o) && !pl_reference_set_draws_object (ref, set, o))
+    if (pl_bitset_get (&truth->objects, o) && !pl_reference_set_draws_object (ref, set, o) &&
+        (!set->polygon_level || (o < ref->truth_tri_objects.n_bits && pl_bitset_get (&ref->truth_tri_objects, o))))
       {
         if (out->fn_objects++ == 0)
           out->first_fn_object = (gint) o;

@@ -17,7 +17,9 @@
  * and heads (the plan is 2D). A solid occludes through its edges that face
  * the eye (eye strictly outside the edge's line); an eye inside a wall's
  * thickness therefore sees through that wall, as a camera inside it would
- * once back faces are culled. Furniture and open door leaves never occlude.
+ * once back faces are culled; a solid of another storey that stands where
+ * the eye is in plan stays opaque (the eye is not inside it). Furniture and
+ * open door leaves never occlude.
  *
  * Stairs. A ray that enters the footprint of a stair cell (its polygon) goes
  * on, from the point where it enters, over the occluders of the storey on
@@ -96,7 +98,10 @@ typedef struct {
  * is set or, for a polygon-level set, when any of its triangles is listed; a
  * triangle is drawn when it is listed (polygon level), or when its part —
  * object, or (object level only) cell architecture or door leaf — is drawn
- * whole. Uses scratch memory inside `ref` (one thread at a time). */
+ * whole. A visible object not drawn is a false negative, except for a
+ * polygon-level set when none of the object's triangles is visible (then
+ * there is nothing of it to draw). Uses scratch memory inside `ref` (one
+ * thread at a time). */
 void pl_reference_check (PlReference *ref, const PlReferenceResult *truth, const PlVisibleSet *set,
                          PlReferenceCheck *out);
 

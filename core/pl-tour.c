@@ -31,7 +31,6 @@ typedef struct {
   double   t;
   PlVec3   eye;
   double   yaw;
-  gboolean ok;
 } Walker;
 
 /* Keys store yaw in (-pi, pi]; sampling turns the shorter way between keys. */
@@ -188,7 +187,9 @@ find_flight (const PlScene *s, guint cell, PlVec2 *foot, PlVec2 *head, double *r
         continue;
       const PlFurnitureType *t = pl_catalog_get (s->catalog, stair_type);
       double half = t->half_extent.y * o->scale.y;
-      PlVec2 front = pl_vec2 (-sin (o->yaw), cos (o->yaw));
+      /* Stairs stand in quarter turns: the axis the flight runs along is
+       * exact, so the route (and the file) never depends on libm's last bit. */
+      PlVec2 front = pl_vec2 (round (-sin (o->yaw)), round (cos (o->yaw)));
       if (!pl_stairs_rise_forward (t))
         front = pl_vec2_scale (front, -1);
       PlVec2 ctr = pl_vec2 (o->position.x, o->position.y);
@@ -218,7 +219,7 @@ pl_generate_tour (const PlScene *s)
       !open_door (s, sw1, c1w, &d1_mid, &d1_in))
     return NULL;
 
-  Walker w = { s, pl_path_new ("department-tour", TOUR_FOV, TOUR_FRAMES), 0, { 0 }, 0, TRUE };
+  Walker w = { s, pl_path_new ("department-tour", TOUR_FOV, TOUR_FRAMES), 0, { 0 }, 0 };
   double z0 = pl_scene_floor_z (s, 0) + PL_GEN_EYE_HEIGHT, z1 = pl_scene_floor_z (s, 1) + PL_GEN_EYE_HEIGHT;
   double line0 = cell_mid_y (s, cgw), line1 = cell_mid_y (s, c1w);
   const PlBox2 *lb = &s->cells.v[lobby].bounds;

@@ -112,8 +112,9 @@ _pl_vfc_run (PlCuller *c, PlCullMethod method, const PlWedge *wedge, PlVisibleSe
   doors_from_cells (c, out);
 }
 
-/* pvs+vfc: the union of the PVS of every cell containing the eye, then the
- * box test. The eye's own cells are always drawn (the apex lies in them).
+/* pvs+vfc: the union of the PVS of every start cell of the view (those
+ * containing the eye, and those beside a wall the eye stands in, on every
+ * storey), then the box test. The eye's own cells always pass it.
  * Objects added after the PVS was computed (indices beyond its bitset) are
  * unknown to it and get the VFC test alone, which keeps the method
  * conservative on a stale PVS. */
@@ -125,12 +126,13 @@ _pl_vfc_run_pvs (PlCuller *c, const PlWedge *wedge, const guint *eye_cells, guin
   _pl_culler_next_stamp (c);
   for (guint e = 0; e < n; e++)
     {
-      if (!pl_bitset_get (&out->cells, eye_cells[e]))
-        {
-          out->stats.cells_visited++;
-          accept_cell (c, out, eye_cells[e]);
-        }
-      c->cell_stamp[eye_cells[e]] = c->stamp;
+      guint i = eye_cells[e];
+      if (c->cell_stamp[i] == c->stamp)
+        continue;
+      c->cell_stamp[i] = c->stamp;
+      out->stats.cells_visited++;
+      if (pl_vfc_cell (wedge, &s->cells.v[i]))
+        accept_cell (c, out, i);
     }
   guint known_objects = s->objects.n;
   for (guint e = 0; e < n; e++)

@@ -41,13 +41,15 @@ fixture_door (PlScene *s, guint wall, double offset, gboolean open, guint c0, gu
   return o;
 }
 
-/* The catalog type used as the small piece: a lamp when the catalog has one,
+/* The catalog type used as the small piece: the desk lamp, else any lamp,
  * else the smallest type that offers no top to rest things on. */
 static inline guint
 fixture_small_type (const PlCatalog *catalog)
 {
   guint best = 0;
   double best_area = G_MAXDOUBLE;
+  if (pl_catalog_lookup (catalog, "desk-lamp", &best))
+    return best;
   for (guint i = 0; i < pl_catalog_n_types (catalog); i++)
     {
       const PlFurnitureType *t = pl_catalog_get (catalog, i);

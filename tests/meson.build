@@ -19,10 +19,13 @@ core_tests += ['mesh', 'catalog']
 # model tests
 core_tests += ['model']
 # generator tests
+core_tests += ['generate']
 # culling tests
-core_tests += ['wedge', 'vfc', 'dv']
+core_tests += ['wedge', 'vfc', 'dv', 'stress']
 # pvs and reference tests
 core_tests += ['pvs', 'reference', 'conservative']
+fuzz_cull = executable('fuzz-cull', 'fuzz/fuzz-cull.c', dependencies: [portolan_dep])
+test('fuzz-cull', fuzz_cull, env: test_env, suite: 'fuzz', timeout: 300)
 # editing tests: commands and undo, placement, cutting openings
 core_tests += ['command', 'placement', 'edit-opening']
 
@@ -43,4 +46,19 @@ if is_variable('portolan_render_dep')
     test(t, exe, env: test_env, protocol: 'tap', args: ['--tap'], suite: 'render',
          timeout: 300)
   endforeach
+endif
+# ui tests
+if is_variable('portolan_ui_dep')
+  ui_env = environment()
+  ui_env.set('G_TEST_SRCDIR', meson.current_source_dir())
+  ui_env.set('G_TEST_BUILDDIR', meson.current_build_dir())
+  ui_env.set('PL_SOURCE_DIR', meson.project_source_root())
+  ui_env.set('G_DEBUG', 'fatal-criticals')
+  ui_env.set('GSETTINGS_BACKEND', 'memory')
+  ui_env.set('GSETTINGS_SCHEMA_DIR', schema_build_dir)
+  ui_env.set('GTK_A11Y', 'none')
+  ui_env.set('GDK_BACKEND', 'x11')
+  ui_env.set('NO_AT_BRIDGE', '1')
+  test('ui', executable('test-ui', 'test-ui.c', dependencies: [portolan_ui_dep]),
+       env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif

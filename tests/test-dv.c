@@ -100,6 +100,12 @@ static const TwoRoomCase two_room_cases[] = {
   { TRUE, 4, 1.8, 0, 60, { 0, 1, END }, { 0, 2, END } },
   { TRUE, 4, 2, 0, 60, { 0, 1, END }, { 0, 2, END } },
   { TRUE, 4, 0.5, 0, 60, { 0, 1, END }, { 0, END } },
+  /* Inside the wall's thickness (the solid is x in [3.95, 4.05]) on A's side:
+   * the camera is behind both faces and sees through the wall, closed door
+   * or not; looking back, B is out of view and not entered. */
+  { TRUE, 3.97, 2, 0, 60, { 0, 1, END }, { 0, 2, END } },
+  { FALSE, 3.97, 2, 0, 60, { 0, 1, END }, { 0, 2, END } },
+  { FALSE, 3.97, 2, G_PI, 60, { 0, END }, { 1, END } },
   /* A closed door with the eye on it still sees both rooms (it is in both). */
   { FALSE, 4, 2, 0, 60, { 0, 1, END }, { 0, 2, END } },
   /* FOV near 0: one ray along y = 2 through the door. */

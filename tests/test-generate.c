@@ -265,7 +265,7 @@ test_department_counts (void)
         }
       g_assert_cmpuint (lights, >=, 1);
     }
-  g_assert_cmpfloat (area / s->lights.n, >=, 8);
+  g_assert_cmpfloat (area / s->lights.n, >=, 10);
   g_assert_cmpfloat (area / s->lights.n, <=, 15);
 }
 
@@ -379,9 +379,17 @@ check_furniture (const PlScene *s, gboolean every_room)
       PlVec2 q[4];
       if (!door_swing (s, i, q))
         continue;
-      for (guint j = 0; j < s->objects.n; j++)
-        if (s->objects.v[j].storey == s->walls.v[s->openings.v[i].wall].storey)
-          g_assert_false (pl_convex_overlap (q, 4, s->objects.v[j].footprint, 4));
+      PlBox2 box = pl_box2_empty ();
+      for (guint k = 0; k < 4; k++)
+        pl_box2_add (&box, q[k]);
+      const guint *cells;
+      guint n = pl_cell_index_query (idx, s->walls.v[s->openings.v[i].wall].storey, &box, &cells);
+      for (guint k = 0; k < n; k++)
+        {
+          const PlCell *c = &s->cells.v[cells[k]];
+          for (guint j = 0; j < c->objects.n; j++)
+            g_assert_false (pl_convex_overlap (q, 4, s->objects.v[c->objects.v[j]].footprint, 4));
+        }
     }
 }
 
@@ -390,6 +398,13 @@ test_department_furniture (void)
 {
   const PlScene *s = dept ();
   check_furniture (s, TRUE);
+  for (guint64 seed = 2; seed <= 4; seed++)
+    {
+      g_autoptr (PlScene) other = generate ("department", seed, 0, 0, 0);
+      g_autoptr (GError) error = NULL;
+      g_assert_true (pl_scene_validate (other, &error));
+      check_furniture (other, TRUE);
+    }
   /* Kinds a department needs, and the staircase in the lower stairwell. */
   const char *const needed[] = { "desk", "office-chair", "chair", "table", "bookshelf", "computer",
                                  "whiteboard", "sofa", "plant", "staircase" };
@@ -517,6 +532,11 @@ test_errors (void)
     { "grid", 10, 3, PL_GENERATE_ERROR_SIZE },
     { "grid", 100, 200, PL_GENERATE_ERROR_SIZE },
   };
+  /* A million objects in a dozen rooms is refused, not attempted. */
+  PlGenerateOptions dense = { "grid", 1, 16, 1000000, 0 };
+  g_autoptr (GError) dense_error = NULL;
+  g_assert_null (pl_generate (&dense, NULL, &dense_error));
+  g_assert_error (dense_error, PL_GENERATE_ERROR, PL_GENERATE_ERROR_SIZE);
   for (guint i = 0; i < G_N_ELEMENTS (cases); i++)
     {
       PlGenerateOptions o = { cases[i].preset, 1, cases[i].cells, 0, cases[i].storeys };
@@ -607,9 +627,8 @@ step_connects (const PlScene *s, guint c0, guint c1, PlVec2 a, PlVec2 b)
 }
 
 static void
-test_tour (void)
+check_tour (const PlScene *s)
 {
-  const PlScene *s = dept ();
   g_autoptr (PlPath) p = pl_generate_tour (s);
   g_assert_nonnull (p);
   g_autoptr (GError) error = NULL;
@@ -721,6 +740,18 @@ test_tour (void)
   /* The long look down the corridor lasts seconds. */
   double dt = (p->keys.v[p->keys.n - 1].t - p->keys.v[0].t) / (p->frames - 1);
   g_assert_cmpfloat (figure9 * dt, >=, 2.0);
+}
+
+static void
+test_tour (void)
+{
+  check_tour (dept ());
+  /* Other seeds close other doors: the tour adapts and stays valid. */
+  for (guint64 seed = 2; seed <= 6; seed++)
+    {
+      g_autoptr (PlScene) s = generate ("department", seed, 0, 0, 0);
+      check_tour (s);
+    }
 }
 
 int

@@ -9,6 +9,7 @@
 
 #include "pl-model.h"
 #include "pl-catalog.h"
+#include "pl-scene-io.h"
 
 /* Coordinates here are metres near the origin: float positions are good to
  * about 1e-6 m, so geometric checks allow 1e-5 m. */
@@ -288,6 +289,11 @@ test_window_hole (void)
       g_assert_cmpuint (frame, ==, 16 + 16 + 6);
     }
   assert_cells_contain_their_polygons (s, m);
+
+  /* Updating a window's (absent) leaf changes nothing. */
+  g_autofree PlVertex *before = g_memdup2 (m->mesh.vertices.v, m->mesh.vertices.n * sizeof (PlVertex));
+  pl_model_update_door (m, s, win);
+  g_assert_cmpint (memcmp (before, m->mesh.vertices.v, m->mesh.vertices.n * sizeof (PlVertex)), ==, 0);
 }
 
 /* A corridor wall along y = 4 crossing three rooms below and a corridor above. */
@@ -574,6 +580,65 @@ test_grid_invariants (void)
     }
 }
 
+/* Every opening of `s` makes a hole: a ray across its wall through the
+ * opening (at its centre for a door, a quarter along for a window, whose
+ * middle may hold a mullion) meets no architecture, and an opening with a
+ * cell on either side is a portal. */
+static void
+assert_openings_make_holes (const PlScene *s, const PlModel *m)
+{
+  for (guint i = 0; i < s->openings.n; i++)
+    {
+      const PlOpening *op = &s->openings.v[i];
+      const PlWall *w = &s->walls.v[op->wall];
+      PlVec2 a, b;
+      pl_scene_opening_segment (s, i, &a, &b);
+      PlVec2 c = pl_vec2_lerp (a, b, op->kind == PL_OPENING_DOOR ? 0.5 : 0.25);
+      PlVec2 dir = pl_vec2_sub (w->b, w->a);
+      dir = pl_vec2_scale (dir, 1.0 / sqrt (pl_vec2_dot (dir, dir)));
+      PlVec2 nn = pl_vec2 (-dir.y, dir.x);
+      double reach = w->thickness / 2 + 0.05;
+      double z = pl_scene_floor_z (s, w->storey) + (op->sill + op->head) / 2;
+      PlVec3 o = pl_vec3 (c.x - nn.x * reach, c.y - nn.y * reach, z);
+      if (arch_hits (m, o, pl_vec3 (2 * reach * nn.x, 2 * reach * nn.y, 0)) != 0)
+        g_error ("opening %u: architecture across its centre", i);
+      guint cells[2];
+      PlVec2 centre = pl_vec2_lerp (a, b, 0.5);
+      gboolean inner = pl_scene_locate (s, w->storey, pl_vec2_add (centre, pl_vec2_scale (nn, reach)), cells, 1) &&
+                       pl_scene_locate (s, w->storey, pl_vec2_sub (centre, pl_vec2_scale (nn, reach)), cells, 1);
+      gboolean portal = FALSE;
+      for (guint p = 0; p < s->portals.n; p++)
+        portal = portal || s->portals.v[p].opening == (gint) i;
+      if (inner && !portal)
+        g_error ("opening %u: between two cells but no portal", i);
+      g_assert_cmpuint (m->door_tris[i].count, ==, op->kind == PL_OPENING_DOOR ? 84 : 0);
+    }
+}
+
+/* The bundled department, when present: every cell's architecture lies in
+ * its block and every opening makes a hole with a portal. */
+static void
+test_department (void)
+{
+  const char *src = g_getenv ("PL_SOURCE_DIR");
+  g_autofree char *path = g_build_filename (src ? src : PL_SOURCE_DIR, "resources", "scenes", "department.json", NULL);
+  if (!g_file_test (path, G_FILE_TEST_EXISTS))
+    {
+      g_test_skip ("resources/scenes/department.json not present");
+      return;
+    }
+  g_autoptr (GError) error = NULL;
+  g_autoptr (PlScene) s = pl_scene_load (path, NULL, &error);
+  g_assert_no_error (error);
+  g_autoptr (PlModel) m = pl_model_build (s);
+  assert_cells_contain_their_polygons (s, m);
+  assert_openings_make_holes (s, m);
+  g_assert_cmpuint (m->n_arch_triangles + m->n_door_triangles + m->n_object_triangles, ==, pl_model_n_triangles (m));
+  for (guint i = 0; i < s->objects.n; i++)
+    g_assert_cmpuint (m->object_tris[i].count, ==,
+                      pl_mesh_n_triangles (&pl_catalog_get (s->catalog, s->objects.v[i].type)->mesh));
+}
+
 static void
 test_deterministic (void)
 {
@@ -609,5 +674,6 @@ main (int argc, char **argv)
   g_test_add_func ("/model/stair-portal", test_stair_portal);
   g_test_add_func ("/model/grid/invariants", test_grid_invariants);
   g_test_add_func ("/model/deterministic", test_deterministic);
+  g_test_add_func ("/model/department", test_department);
   return g_test_run ();
 }

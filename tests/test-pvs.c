@@ -7,6 +7,7 @@
 
 #include "pl-pvs.h"
 #include "pl-pvs-private.h"
+#include "pl-geom.h"
 #include "rooms-sample.h"
 
 typedef struct {
@@ -47,7 +48,11 @@ test_stab_table (void)
           L[i] = pl_vec2 (t->l[i][0], t->l[i][1]);
           R[i] = pl_vec2 (t->r[i][0], t->r[i][1]);
         }
-      gboolean got = _pl_stab_feasible (L, t->n, R, t->n, scratch);
+      PlVec2 line[2];
+      gboolean got = _pl_stab_feasible (L, t->n, R, t->n, scratch, line);
+      if (got)
+        for (guint i = 0; i < t->n; i++)
+          g_assert_true (pl_orient2d (line[0], line[1], L[i]) >= 0 && pl_orient2d (line[0], line[1], R[i]) <= 0);
       if (got != t->expect)
         g_error ("stab case “%s”: expected %d, got %d", t->name, t->expect, got);
     }

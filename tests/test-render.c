@@ -438,6 +438,28 @@ test_errors (void)
   g_assert_cmpuint (p, ==, 0);
   g_assert_error (error, PL_RENDER_ERROR, PL_RENDER_ERROR_RESOURCE);
   g_clear_error (&error);
+
+  /* A compile error carries the driver's log; a link error too. */
+  static const char *good_vs = "#version 330 core\nvoid main () { gl_Position = vec4 (0.0); }\n";
+  static const char *good_fs = "#version 330 core\nout vec4 c;\nvoid main () { c = vec4 (1.0); }\n";
+  static const char *bad_fs = "#version 330 core\nout vec4 c;\nvoid main () { c = undeclared_thing; }\n";
+  static const char *unlinkable_fs = "#version 330 core\nout vec4 c;\nvec4 f ();\nvoid main () { c = f (); }\n";
+  p = pl_gl_program_from_source ("good.vert", good_vs, "bad.frag", bad_fs, &error);
+  g_assert_cmpuint (p, ==, 0);
+  g_assert_error (error, PL_RENDER_ERROR, PL_RENDER_ERROR_SHADER);
+  g_assert_nonnull (strstr (error->message, "bad.frag"));
+  g_assert_nonnull (strstr (error->message, "undeclared_thing"));
+  g_clear_error (&error);
+  p = pl_gl_program_from_source ("good.vert", good_vs, "unlinkable.frag", unlinkable_fs, &error);
+  g_assert_cmpuint (p, ==, 0);
+  g_assert_error (error, PL_RENDER_ERROR, PL_RENDER_ERROR_SHADER);
+  g_assert_nonnull (strstr (error->message, "Linking"));
+  g_clear_error (&error);
+  p = pl_gl_program_from_source ("good.vert", good_vs, "good.frag", good_fs, &error);
+  g_assert_no_error (error);
+  g_assert_cmpuint (p, !=, 0);
+  glDeleteProgram (p);
+
   g_assert_null (pl_framebuffer_new (1u << 20, 4, PL_FRAMEBUFFER_COLOR, &error));
   g_assert_error (error, PL_EGL_ERROR, PL_EGL_ERROR_FRAMEBUFFER);
   g_assert_cmpint (glGetError (), ==, GL_NO_ERROR);

@@ -5,7 +5,9 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 #include <glib/gstdio.h>
 
 #include "pl-scene-io.h"
@@ -201,7 +203,7 @@ test_numbers_exact (void)
     nextafter (1.0, 2.0), nextafter (1.0, 0.0), -nextafter (3.2, 4.0), 4194303.9999999995,
     1e-7, 6.02214076e-5, 299792.458, -2.5,
   };
-  g_autoptr (PlPath) p = pl_path_new ("numbers", 1.2, 3);
+  g_autoptr (PlPath) p = pl_path_new ("numbers \\ \x01 \"q\" \x7f", 1.2, 3);
   for (guint i = 0; i < G_N_ELEMENTS (values); i++)
     pl_path_add_key (p, i, pl_vec3 (values[i], -values[i], values[(i + 1) % G_N_ELEMENTS (values)]),
                      values[i], fmod (values[i], 1.0));
@@ -215,6 +217,22 @@ test_numbers_exact (void)
   g_assert_cmpmem (d, len, d2, len2);
   g_assert_nonnull (strstr (d, "\"eye\": [0.30000000000000004, -0.30000000000000004,"));
   g_assert_nonnull (strstr (d, "[10000000, -10000000,"));
+  g_assert_nonnull (strstr (d, "\"name\": \"numbers \\\\ \\u0001 \\\"q\\\" \x7f\","));
+}
+
+/* A value that is not finite (only possible in a scene that fails
+ * validation) is written as null, which the loader then refuses by name. */
+static void
+test_non_finite_save (void)
+{
+  g_autoptr (PlScene) s = sample_scene_new (catalog);
+  s->objects.v[0].yaw = NAN;
+  gsize len;
+  g_autofree char *d = pl_scene_to_data (s, &len);
+  g_assert_nonnull (strstr (d, "\"yaw\": null,"));
+  g_autoptr (GError) error = NULL;
+  g_assert_null (pl_scene_load_from_data (d, len, "nan.json", catalog, &error));
+  g_assert_cmpstr (error->message, ==, "nan.json:39:67: objects[0].yaw: expected a number, found null");
 }
 
 static void
@@ -318,6 +336,28 @@ test_atomic_save (void)
   g_assert_error (error, PL_SCENE_ERROR, PL_SCENE_ERROR_IO);
   g_assert_true (g_str_has_prefix (error->message, missing));
 
+  g_clear_error (&error);
+  /* A directory is not a scene file. */
+  g_assert_null (pl_scene_load (sub, catalog, &error));
+  g_assert_error (error, PL_SCENE_ERROR, PL_SCENE_ERROR_IO);
+  g_clear_error (&error);
+
+  /* A file over the size limit is refused from its size, before it is read
+   * (a sparse file, so the test writes almost nothing). */
+  g_autofree char *huge = g_build_filename (dir, "huge.json", NULL);
+  FILE *f = fopen (huge, "w");
+  g_assert_nonnull (f);
+  g_assert_cmpint (ftruncate (fileno (f), (off_t) 300 << 20), ==, 0);
+  fclose (f);
+  g_assert_null (pl_scene_load (huge, catalog, &error));
+  g_assert_error (error, PL_SCENE_ERROR, PL_SCENE_ERROR_PARSE);
+  g_autofree char *expect = g_strdup_printf ("%s:1:1: file is too large (314572800 bytes, at most 268435456)", huge);
+  g_assert_cmpstr (error->message, ==, expect);
+  g_clear_error (&error);
+  g_assert_null (pl_path_load (huge, &error));
+  g_assert_error (error, PL_SCENE_ERROR, PL_SCENE_ERROR_PARSE);
+
+  g_remove (huge);
   g_rmdir (sub);
   g_remove (file);
   g_rmdir (dir);
@@ -718,6 +758,7 @@ main (int argc, char **argv)
   g_test_add_func ("/scene/io/round-trip", test_round_trip);
   g_test_add_func ("/scene/io/fixture-canonical", test_fixture_canonical);
   g_test_add_func ("/scene/io/numbers-exact", test_numbers_exact);
+  g_test_add_func ("/scene/io/non-finite-save", test_non_finite_save);
   g_test_add_func ("/scene/io/path-file", test_path_file);
   g_test_add_func ("/scene/io/atomic-save", test_atomic_save);
   g_test_add_func ("/scene/io/defaults", test_defaults);

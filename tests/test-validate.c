@@ -95,6 +95,8 @@ M (path_no_keys) { s->paths.v[0]->keys.n = 0; }
 M (path_fov) { s->paths.v[0]->fov = 3.2; }
 M (path_pitch) { s->paths.v[0]->keys.v[1].pitch = 2; }
 M (path_eye) { s->paths.v[0]->keys.v[1].eye.y = -INFINITY; }
+M (path_name) { g_free (s->paths.v[0]->name); s->paths.v[0]->name = g_strdup ("t\xe9"); }
+M (path_time_nan) { s->paths.v[0]->keys.v[0].t = NAN; }
 M (scene_name) { g_free (s->name); s->name = g_strdup ("\xc3"); }
 #undef M
 
@@ -165,6 +167,8 @@ static const Rule rules[] = {
   { "path-fov", path_fov, PL_SCENE_ERROR_FIELD, "paths[0].fov: field of view must lie strictly between 0 and pi radians (found 3.2)" },
   { "path-pitch", path_pitch, PL_SCENE_ERROR_FIELD, "paths[0].keys[1].pitch: pitch lies in [-pi/2, pi/2] (found 2)" },
   { "path-eye", path_eye, PL_SCENE_ERROR_FIELD, "paths[0].keys[1].eye[1]: coordinate -inf is not finite or beyond 10000000 m from the origin" },
+  { "path-name", path_name, PL_SCENE_ERROR_FIELD, "paths[0].name: name is not valid UTF-8" },
+  { "path-time-nan", path_time_nan, PL_SCENE_ERROR_FIELD, "paths[0].keys[0].t: time nan is not finite" },
   { "scene-name", scene_name, PL_SCENE_ERROR_FIELD, "name: name is not valid UTF-8" },
 };
 

@@ -17,6 +17,7 @@ struct _PlWindow {
   GtkLabel       *title_label;
   GtkLabel       *subtitle_label;
   GtkDropDown    *method_dropdown;
+  GtkWidget      *play_button;
   GtkPaned       *side_paned;
   GtkPaned       *main_paned;
   GtkBox         *plan_view_slot;

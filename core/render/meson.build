@@ -17,6 +17,7 @@ render_sources = files(
   'pl-renderer.c',
   'pl-renderer-draw.c',
   'pl-id-pass.c',
+  'pl-pixel-reference.c',
 )
 
 render_deps = [portolan_dep, epoxy_dep, egl_dep, gio_dep, m_dep]
@@ -31,6 +32,8 @@ portolan_render_dep = declare_dependency(
   # The resource header is generated: users that include nothing from it still
   # need it built before them, so it travels with the dependency.
   sources: render_resources[1],
+  # Lets optional users (portolan-tool verify --pixel, bench) know the renderer is there.
+  compile_args: ['-DPL_HAVE_RENDER=1'],
   dependencies: render_deps,
   include_directories: [render_inc],
 )

@@ -8,6 +8,7 @@
 
 #include "pl-render-private.h"
 #include "pl-render-resources.h"
+#include "pl-reference.h"
 
 #define SHADER_PREFIX "/org/portolan/render/shaders/"
 
@@ -50,13 +51,8 @@ load_source (const char *name, GError **error)
 }
 
 static GLuint
-compile (GLenum type, const char *name, GError **error)
+compile (GLenum type, const char *name, const char *src, gsize len, GError **error)
 {
-  g_autoptr (GBytes) bytes = load_source (name, error);
-  if (bytes == NULL)
-    return 0;
-  gsize len = 0;
-  const char *src = g_bytes_get_data (bytes, &len);
   GLint glen = (GLint) len;
   GLuint sh = glCreateShader (type);
   glShaderSource (sh, 1, &src, &glen);
@@ -77,15 +73,17 @@ compile (GLenum type, const char *name, GError **error)
   return sh;
 }
 
-/* Compiles and links a program from two resource names; 0 with the
- * driver's info log in `error` on failure, with nothing left allocated. */
+/* Compiles and links a program from GLSL sources (`*_name` only label the
+ * messages); 0 with the driver's info log in `error` on failure, with
+ * nothing left allocated. */
 GLuint
-pl_gl_program_new (const char *vertex, const char *fragment, GError **error)
+pl_gl_program_from_source (const char *vertex_name, const char *vertex_src,
+                           const char *fragment_name, const char *fragment_src, GError **error)
 {
-  GLuint vs = compile (GL_VERTEX_SHADER, vertex, error);
+  GLuint vs = compile (GL_VERTEX_SHADER, vertex_name, vertex_src, strlen (vertex_src), error);
   if (vs == 0)
     return 0;
-  GLuint fs = compile (GL_FRAGMENT_SHADER, fragment, error);
+  GLuint fs = compile (GL_FRAGMENT_SHADER, fragment_name, fragment_src, strlen (fragment_src), error);
   if (fs == 0)
     {
       glDeleteShader (vs);
@@ -109,11 +107,26 @@ pl_gl_program_new (const char *vertex, const char *fragment, GError **error)
       g_autofree char *log = g_malloc0 ((gsize) MAX (log_len, 1) + 1);
       glGetProgramInfoLog (prog, MAX (log_len, 1), NULL, log);
       g_set_error (error, PL_RENDER_ERROR, PL_RENDER_ERROR_SHADER,
-                   "Linking %s + %s failed: %s", vertex, fragment, g_strstrip (log));
+                   "Linking %s + %s failed: %s", vertex_name, fragment_name, g_strstrip (log));
       glDeleteProgram (prog);
       return 0;
     }
   return prog;
+}
+
+/* The same from two shaders of the GResource. The sources are NUL-terminated
+ * there (glib-compile-resources adds the terminator). */
+GLuint
+pl_gl_program_new (const char *vertex, const char *fragment, GError **error)
+{
+  g_autoptr (GBytes) vs = load_source (vertex, error);
+  if (vs == NULL)
+    return 0;
+  g_autoptr (GBytes) fs = load_source (fragment, error);
+  if (fs == NULL)
+    return 0;
+  return pl_gl_program_from_source (vertex, g_bytes_get_data (vs, NULL),
+                                    fragment, g_bytes_get_data (fs, NULL), error);
 }
 
 gboolean
@@ -222,32 +235,10 @@ pl_view_proj_matrix (const PlView *view, float out[16])
       }
 }
 
-guint
-pl_scene_storey_at (const PlScene *scene, double z)
-{
-  guint best = 0;
-  double best_z = -G_MAXDOUBLE;
-  for (guint i = 0; i < scene->storeys.n; i++)
-    {
-      double e = scene->storeys.v[i].elevation;
-      if (e <= z && e > best_z)
-        {
-          best = i;
-          best_z = e;
-        }
-    }
-  return best;
-}
-
 void
 pl_view_from_path (PlView *view, const PlScene *scene, const PlPath *path, guint frame,
                    guint width, guint height)
 {
-  memset (view, 0, sizeof *view);
-  pl_path_sample (path, frame, &view->eye, &view->yaw, &view->pitch);
-  view->fov = path->fov;
+  pl_reference_path_view (scene, path, frame, view);
   view->aspect = height > 0 ? (double) width / height : 1.0;
-  view->near = 0.05;
-  view->far = 500.0;
-  view->storey = pl_scene_storey_at (scene, view->eye.z);
 }

@@ -165,19 +165,6 @@ pl_id_pass_run (PlIdPass *pass, const PlView *view, guint width, guint height,
   return TRUE;
 }
 
-static const PlBitset *
-owner_set (const PlVisibleSet *set, const PlTriOwner *o)
-{
-  return o->kind == PL_OWNER_CELL ? &set->cells : o->kind == PL_OWNER_DOOR ? &set->doors : &set->objects;
-}
-
-static gboolean
-owner_drawn_whole (const PlVisibleSet *set, const PlTriOwner *o)
-{
-  const PlBitset *b = owner_set (set, o);
-  return o->index < b->n_bits && pl_bitset_get (b, o->index);
-}
-
 gboolean
 pl_visible_set_draws_triangle (const PlModel *model, const PlVisibleSet *set, guint tri)
 {
@@ -185,7 +172,7 @@ pl_visible_set_draws_triangle (const PlModel *model, const PlVisibleSet *set, gu
     return TRUE;
   if (tri >= pl_model_n_triangles (model))
     return FALSE;
-  if (owner_drawn_whole (set, &model->owners[tri]))
+  if (pl_visible_set_draws_whole (set, &model->owners[tri]))
     return TRUE;
   for (guint i = 0; i < set->polygons.n; i++)
     if (set->polygons.v[i] == tri)
@@ -235,7 +222,7 @@ pl_id_compare (const PlModel *m, const PlIdResult *truth, const PlVisibleSet *se
       {
         guint t = w * 64 + (guint) __builtin_ctzll (bits);
         const PlTriOwner *o = &m->owners[t];
-        if (owner_drawn_whole (set, o) || pl_bitset_get (&listed, t))
+        if (pl_visible_set_draws_whole (set, o) || pl_bitset_get (&listed, t))
           continue;
         out->false_negative_triangles++;
         out->first_false_negative = MIN (out->first_false_negative, t);

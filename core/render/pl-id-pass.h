@@ -12,10 +12,13 @@
  * truly visible triangles, and through the model's owners the truly visible
  * cells, doors and objects.
  *
- * A PlVisibleSet is then compared with it: a visible triangle is drawn by the
- * set when its owner (cell architecture, door leaf, object) is drawn whole or
- * when the triangle is listed in set->polygons; a visible triangle not drawn
- * is a false negative (always a culling bug); drawn but not visible is excess.
+ * A PlVisibleSet is then compared with it, with the drawing rules of the
+ * renderer and of pl_reference_check(): a triangle is drawn when it is
+ * listed in set->polygons (polygon level), or when its part is drawn whole —
+ * its object, or, for object-level sets only, its cell's architecture or its
+ * door leaf (a polygon-level set lists those triangles; its cell and door
+ * bits only record what was visited). A visible triangle not drawn is a
+ * false negative (always a culling bug); drawn but not visible is excess.
  * The comparison is exact, with no tolerance: it counts pixels, and one pixel
  * makes a triangle visible. */
 #pragma once
@@ -25,6 +28,7 @@
 #include "pl-model.h"
 #include "pl-cull.h"
 #include "pl-renderer.h"
+#include "pl-reference.h"
 
 G_BEGIN_DECLS
 
@@ -73,9 +77,12 @@ typedef struct {
 void      pl_id_compare        (const PlModel *model, const PlIdResult *truth,
                                 const PlVisibleSet *set, PlIdComparison *out);
 
-/* TRUE when `set` draws triangle `tri` (whole owner or listed polygon). `set`
- * NULL draws everything. Linear in set->polygons: for bulk use pl_id_compare(). */
+/* TRUE when `set` draws triangle `tri` (rules above). `set` NULL draws
+ * everything. Linear in set->polygons: for bulk use pl_id_compare(). */
 gboolean  pl_visible_set_draws_triangle (const PlModel *model, const PlVisibleSet *set, guint tri);
+
+/* TRUE when `set` draws the part owning a triangle whole (rules above). */
+gboolean  pl_visible_set_draws_whole (const PlVisibleSet *set, const PlTriOwner *owner);
 
 /* The oracle of the benchmark: a polygon-level set (method PL_CULL_NONE,
  * polygon_level TRUE) listing exactly the visible triangles in
@@ -83,5 +90,28 @@ gboolean  pl_visible_set_draws_triangle (const PlModel *model, const PlVisibleSe
  * nothing else. `out` must have been initialised with pl_visible_set_init().
  * stats.triangles_drawn and stats.objects_accepted are filled. */
 void      pl_id_result_to_visible_set (const PlIdResult *truth, PlVisibleSet *out);
+
+/* Everything `portolan-tool verify --pixel` needs in one object: a headless
+ * EGL context (pl-egl.h), a renderer with default options (back faces
+ * culled, no illumination textures: only ids are drawn) and an ID pass at a
+ * fixed width × height, allocated at once so that a bad size fails here.
+ * The scene and model are borrowed. The context stays current on the
+ * calling thread; free on that thread. */
+typedef struct _PlPixelReference PlPixelReference;
+
+PlPixelReference *pl_pixel_reference_new  (const PlScene *scene, const PlModel *model,
+                                           guint width, guint height, GError **error);
+void              pl_pixel_reference_free (PlPixelReference *pr);
+G_DEFINE_AUTOPTR_CLEANUP_FUNC (PlPixelReference, pl_pixel_reference_free)
+/* The truth of `view` (borrowed until the next run or free), or NULL with an error. */
+const PlIdResult *pl_pixel_reference_run  (PlPixelReference *pr, const PlView *view, GError **error);
+/* The renderer inside, e.g. to mirror door and object updates. */
+PlRenderer       *pl_pixel_reference_get_renderer (PlPixelReference *pr);
+
+/* Writes the pixel truth into the 2D reference's result type
+ * (pl-reference.h: `out` initialised by pl_reference_result_init() for the
+ * same scene and model), so pl_reference_check() judges culled sets against
+ * what the GPU shows. n_pieces is 0: the pixels have no region. */
+void      pl_id_result_to_reference (const PlIdResult *truth, PlReferenceResult *out);
 
 G_END_DECLS

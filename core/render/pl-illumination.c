@@ -16,8 +16,15 @@
  * the lit region is t tan THETA > sqrt (1 + s²), the same for every d, so ONE
  * texture over (atan s, atan t) serves every (light, wall) pair. Each wall
  * triangle of the lamp's cell facing it gets a decal: a copy of the triangle
- * with (s, t) per vertex, drawn after the scene with multiplicative blending
- * and an exactly equal depth (same vertices, `invariant gl_Position`).
+ * with (s, t) per vertex, drawn after the scene at an exactly equal depth
+ * (same vertices, `invariant gl_Position`). The decal carries, per vertex,
+ * that lamp's own diffuse contribution to the wall (the term of the light
+ * model in pl-render-private.h, Gouraud-interpolated like the scene's) and
+ * subtracts the part the shade blocks: dst -= contribution × (1 - lit) ×
+ * SHADOW_STRENGTH. Subtracting each lamp's own light, rather than
+ * multiplying the colour, keeps several lamps in one room right: a wall in
+ * one lamp's shade still gets the others' light. Only lamps that lit the
+ * frame are subtracted (the hw path uploads at most 8).
  *
  * Floor reflection. A semi-reflective rough floor shows each lamp's mirror
  * image where the eye's ray to the mirrored lamp crosses the floor; the spot
@@ -30,7 +37,7 @@
 #define REFLECT_SIZE     64
 #define THETA            (58.0 * G_PI / 180.0)   /* lamp cone half-angle */
 #define PENUMBRA         (14.0 * G_PI / 180.0)   /* half-width of the soft edge */
-#define SHADOW_STRENGTH  0.55                     /* how dark the shaded wall gets next to the lamp */
+#define SHADOW_STRENGTH  0.85                     /* share of a lamp's light its shade blocks */
 #define CEILING_BAND     0.8                      /* lamps this close under the ceiling are ceiling lights */
 #define MAX_REFLECTIONS  4
 #define REFLECTIVITY     0.45
@@ -39,8 +46,10 @@
 typedef struct {
   float pos[3];
   float st[2];
-  float weight;
+  float loss[3];     /* the lamp's blockable contribution at this vertex */
 } DecalVertex;
+
+#define MAX_LIGHT_CELLS 4
 
 typedef struct {
   float pos[3];
@@ -56,8 +65,10 @@ struct _PlIllumination {
   /* shadows */
   GLuint shadow_prog, shadow_tex, decal_vao, decal_vbo;
   GLint  u_shadow_vp, u_shadow_tex;
-  guint  n_decals;            /* decal triangles */
-  guint *decal_prefix;        /* per architecture triangle t: first decal; [n_arch] = n_decals */
+  guint  n_decals;            /* decal triangles, grouped by lamp */
+  PlRange *light_decals;      /* per scene light: its decals */
+  guint  *light_cells;        /* per scene light: MAX_LIGHT_CELLS cells it shades ... */
+  guint8 *light_n_cells;      /* ... of which this many are used */
   PL_ARRAY (GLint)   firsts;
   PL_ARRAY (GLsizei) counts;
 
@@ -136,21 +147,20 @@ is_ceiling_light (const PlScene *s, const PlLight *l)
   return l->position.z <= ceil + PL_LIGHT_Z_SLACK && l->position.z >= ceil - CEILING_BAND;
 }
 
-typedef struct { guint tri, light; double d; } DecalSource;
+typedef struct { guint light, tri; double d; } DecalSource;
 
 static int
 cmp_decal_source (gconstpointer a, gconstpointer b)
 {
   const DecalSource *x = a, *y = b;
-  if (x->tri != y->tri)
-    return x->tri < y->tri ? -1 : 1;
-  return x->light < y->light ? -1 : x->light > y->light;
+  if (x->light != y->light)
+    return x->light < y->light ? -1 : 1;
+  return x->tri < y->tri ? -1 : x->tri > y->tri;
 }
 
-/* Every (wall triangle, ceiling lamp of the triangle's own cell) pair within
- * range, sorted by triangle, so a run of architecture triangles maps to one
- * run of decals. Lamps shade only their own cell: through a wall there is
- * no cone to see. */
+/* Every (ceiling lamp, wall triangle of the lamp's own cell facing it) pair
+ * within range, grouped by lamp. Lamps shade only their own cell: through a
+ * wall there is no cone to see. */
 static void
 collect_decal_sources (PlIllumination *il, GArray *src)
 {
@@ -161,12 +171,13 @@ collect_decal_sources (PlIllumination *il, GArray *src)
       const PlLight *l = &s->lights.v[li];
       if (!is_ceiling_light (s, l) || l->intensity <= 0)
         continue;
-      guint cells[8];
-      guint nc = pl_scene_locate (s, l->storey, pl_vec2 (l->position.x, l->position.y), cells, G_N_ELEMENTS (cells));
+      guint cells[MAX_LIGHT_CELLS];
+      guint nc = pl_scene_locate (s, l->storey, pl_vec2 (l->position.x, l->position.y), cells, MAX_LIGHT_CELLS);
       for (guint k = 0; k < nc; k++)
         {
           if (cells[k] >= m->n_cells)
             continue;
+          il->light_cells[li * MAX_LIGHT_CELLS + il->light_n_cells[li]++] = cells[k];
           PlRange tr = m->cell_tris[cells[k]];
           for (guint t = tr.first; t < tr.first + tr.count; t++)
             {
@@ -194,7 +205,7 @@ collect_decal_sources (PlIllumination *il, GArray *src)
                 }
               if (plane < 0.02 || plane >= il->range || dmin2 >= il->range * il->range)
                 continue;
-              DecalSource ds = { t, li, plane };
+              DecalSource ds = { li, t, plane };
               g_array_append_val (src, ds);
             }
         }
@@ -202,14 +213,39 @@ collect_decal_sources (PlIllumination *il, GArray *src)
   g_array_sort (src, cmp_decal_source);
 }
 
+/* The lamp's diffuse term at a vertex, as the scene pass computed it (the
+ * light model of pl-render-private.h), times the vertex's albedo. */
+static void
+lamp_contribution (const PlScene *s, guint li, const PlVertex *v, double range, float out[3])
+{
+  PlGpuLight g;
+  pl_gpu_light_from_scene (s, li, &g);
+  out[0] = out[1] = out[2] = 0;
+  if (v->position[2] < g.zmin || v->position[2] > g.zmax)
+    return;
+  double d[3] = { g.pos[0] - v->position[0], g.pos[1] - v->position[1], g.pos[2] - v->position[2] };
+  double dist = sqrt (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (dist <= 0)
+    return;
+  double ndl = (v->normal[0] * d[0] + v->normal[1] * d[1] + v->normal[2] * d[2]) / dist;
+  double att = pl_light_attenuation (dist, range);
+  if (ndl <= 0 || att <= 0)
+    return;
+  for (int c = 0; c < 3; c++)
+    out[c] = (float) (SHADOW_STRENGTH * g.color[c] * ndl * att * v->color[c] / 255.0);
+}
+
 static void
 build_decals (PlIllumination *il)
 {
   const PlModel *m = il->model;
+  guint nl = il->scene->lights.n;
+  il->light_decals = g_new0 (PlRange, MAX (nl, 1u));
+  il->light_cells = g_new0 (guint, MAX (nl, 1u) * MAX_LIGHT_CELLS);
+  il->light_n_cells = g_new0 (guint8, MAX (nl, 1u));
   g_autoptr (GArray) src = g_array_new (FALSE, FALSE, sizeof (DecalSource));
   collect_decal_sources (il, src);
   il->n_decals = src->len;
-  il->decal_prefix = g_new0 (guint, m->n_arch_triangles + 1);
   if (src->len == 0)
     return;
 
@@ -219,25 +255,23 @@ build_decals (PlIllumination *il)
       const DecalSource *ds = &g_array_index (src, DecalSource, i);
       const PlLight *l = &il->scene->lights.v[ds->light];
       const float *n = &m->tri_normals[3 * ds->tri];
+      if (il->light_decals[ds->light].count++ == 0)
+        il->light_decals[ds->light].first = i;
       /* Horizontal tangent of the wall plane; s and t are linear on it. */
       double ex = -n[1], ey = n[0], el = sqrt (ex * ex + ey * ey);
       ex /= el > 0 ? el : 1;
       ey /= el > 0 ? el : 1;
-      double q = ds->d / il->range, fade = (1 - q * q) * (1 - q * q);
       for (guint c = 0; c < 3; c++)
         {
-          const float *p = m->mesh.vertices.v[m->mesh.indices.v[3 * ds->tri + c]].position;
+          const PlVertex *pv = &m->mesh.vertices.v[m->mesh.indices.v[3 * ds->tri + c]];
+          const float *p = pv->position;
           DecalVertex *v = &verts[3 * i + c];
           memcpy (v->pos, p, sizeof v->pos);
           v->st[0] = (float) (((p[0] - l->position.x) * ex + (p[1] - l->position.y) * ey) / ds->d);
           v->st[1] = (float) ((l->position.z - p[2]) / ds->d);
-          v->weight = (float) (SHADOW_STRENGTH * fade);
+          lamp_contribution (il->scene, ds->light, pv, il->range, v->loss);
         }
-      if (ds->tri < m->n_arch_triangles)
-        il->decal_prefix[ds->tri + 1]++;
     }
-  for (guint t = 0; t < m->n_arch_triangles; t++)
-    il->decal_prefix[t + 1] += il->decal_prefix[t];
 
   glGenVertexArrays (1, &il->decal_vao);
   glBindVertexArray (il->decal_vao);
@@ -251,8 +285,8 @@ build_decals (PlIllumination *il)
   glVertexAttribPointer (PL_ATTR_TEXCOORD, 2, GL_FLOAT, GL_FALSE, sizeof (DecalVertex),
                          (void *) G_STRUCT_OFFSET (DecalVertex, st));
   glEnableVertexAttribArray (PL_ATTR_WEIGHT);
-  glVertexAttribPointer (PL_ATTR_WEIGHT, 1, GL_FLOAT, GL_FALSE, sizeof (DecalVertex),
-                         (void *) G_STRUCT_OFFSET (DecalVertex, weight));
+  glVertexAttribPointer (PL_ATTR_WEIGHT, 3, GL_FLOAT, GL_FALSE, sizeof (DecalVertex),
+                         (void *) G_STRUCT_OFFSET (DecalVertex, loss));
   glBindVertexArray (0);
   glBindBuffer (GL_ARRAY_BUFFER, 0);
 }
@@ -341,45 +375,12 @@ pl_illumination_free (PlIllumination *il)
       if (bufs[i] != 0)
         glDeleteBuffers (1, &bufs[i]);
     }
-  g_free (il->decal_prefix);
+  g_free (il->light_decals);
+  g_free (il->light_cells);
+  g_free (il->light_n_cells);
   PL_ARRAY_CLEAR (il->firsts);
   PL_ARRAY_CLEAR (il->counts);
   g_free (il);
-}
-
-static void
-draw_shadows (PlIllumination *il, const float vp[16], const PlRunList *runs, PlRenderStats *stats)
-{
-  guint n_arch = il->model->n_arch_triangles;
-  il->firsts.n = il->counts.n = 0;
-  guint total = 0;
-  for (guint k = 0; k < runs->n && runs->v[k].first < n_arch; k++)
-    {
-      guint a = runs->v[k].first, b = MIN (runs->v[k].first + runs->v[k].count, n_arch);
-      guint d0 = il->decal_prefix[a], d1 = il->decal_prefix[b];
-      if (d1 == d0)
-        continue;
-      if (il->counts.n > 0 && (guint) (il->firsts.v[il->firsts.n - 1] + il->counts.v[il->counts.n - 1]) == 3 * d0)
-        il->counts.v[il->counts.n - 1] += (GLsizei) (3 * (d1 - d0));
-      else
-        {
-          PL_ARRAY_APPEND (il->firsts, (GLint) (3 * d0));
-          PL_ARRAY_APPEND (il->counts, (GLsizei) (3 * (d1 - d0)));
-        }
-      total += d1 - d0;
-    }
-  if (total == 0)
-    return;
-  glUseProgram (il->shadow_prog);
-  glUniformMatrix4fv (il->u_shadow_vp, 1, GL_FALSE, vp);
-  glUniform1i (il->u_shadow_tex, 0);
-  glActiveTexture (GL_TEXTURE0);
-  glBindTexture (GL_TEXTURE_2D, il->shadow_tex);
-  glBlendFunc (GL_DST_COLOR, GL_ZERO);
-  glBindVertexArray (il->decal_vao);
-  glMultiDrawArrays (GL_TRIANGLES, il->firsts.v, il->counts.v, (GLsizei) il->counts.n);
-  stats->decal_triangles = total;
-  stats->draw_calls++;
 }
 
 /* A cell counts as drawn when any of its architecture triangles is: a
@@ -394,6 +395,47 @@ cell_drawn (const PlIllumination *il, const PlBitset *drawn, guint cell)
     if (pl_bitset_get (drawn, t))
       return TRUE;
   return FALSE;
+}
+
+/* The decals of the lamps that lit this frame (`lights`, or every lamp when
+ * NULL) whose cell is drawn. Decals of wall triangles the set culled need no
+ * filtering: such a triangle is out of the frustum or behind something
+ * drawn, and the depth test rejects its decal the same way. */
+static void
+draw_shadows (PlIllumination *il, const float vp[16], const PlBitset *drawn, const guint *lights,
+              guint n_lights, PlRenderStats *stats)
+{
+  il->firsts.n = il->counts.n = 0;
+  guint total = 0, n = lights != NULL ? n_lights : il->scene->lights.n;
+  for (guint k = 0; k < n; k++)
+    {
+      guint li = lights != NULL ? lights[k] : k;
+      PlRange dr = il->light_decals[li];
+      if (dr.count == 0)
+        continue;
+      gboolean any = FALSE;
+      for (guint c = 0; c < il->light_n_cells[li] && !any; c++)
+        any = cell_drawn (il, drawn, il->light_cells[li * MAX_LIGHT_CELLS + c]);
+      if (!any)
+        continue;
+      PL_ARRAY_APPEND (il->firsts, (GLint) (3 * dr.first));
+      PL_ARRAY_APPEND (il->counts, (GLsizei) (3 * dr.count));
+      total += dr.count;
+    }
+  if (total == 0)
+    return;
+  glUseProgram (il->shadow_prog);
+  glUniformMatrix4fv (il->u_shadow_vp, 1, GL_FALSE, vp);
+  glUniform1i (il->u_shadow_tex, 0);
+  glActiveTexture (GL_TEXTURE0);
+  glBindTexture (GL_TEXTURE_2D, il->shadow_tex);
+  glBlendEquation (GL_FUNC_REVERSE_SUBTRACT);
+  glBlendFunc (GL_ONE, GL_ONE);
+  glBindVertexArray (il->decal_vao);
+  glMultiDrawArrays (GL_TRIANGLES, il->firsts.v, il->counts.v, (GLsizei) il->counts.n);
+  glBlendEquation (GL_FUNC_ADD);
+  stats->decal_triangles = total;
+  stats->draw_calls++;
 }
 
 typedef struct { double dist; PlVec2 f; guint light; } Reflection;
@@ -519,14 +561,14 @@ draw_reflections (PlIllumination *il, const PlView *view, const float vp[16], co
 
 void
 pl_illumination_draw (PlIllumination *il, const PlRenderOptions *opt, const PlView *view,
-                      const float view_proj[16], const PlBitset *drawn, const PlRunList *runs,
-                      PlRenderStats *stats)
+                      const float view_proj[16], const PlBitset *drawn, const guint *lights,
+                      guint n_lights, PlRenderStats *stats)
 {
   glEnable (GL_BLEND);
   glDepthMask (GL_FALSE);
   glDepthFunc (GL_LEQUAL);
   if (opt->shadow_maps && il->n_decals > 0)
-    draw_shadows (il, view_proj, runs, stats);
+    draw_shadows (il, view_proj, drawn, lights, n_lights, stats);
   if (opt->floor_reflection && il->reflect_prog != 0)
     draw_reflections (il, view, view_proj, drawn, stats);
   glBindTexture (GL_TEXTURE_2D, 0);

@@ -67,7 +67,8 @@ pl_gpu_light_from_scene (const PlScene *scene, guint light, PlGpuLight *out)
  * to all zeros when the eye is far from every light). Ties keep scene order,
  * so the choice is deterministic. */
 guint
-pl_select_hw_lights (const PlScene *scene, const PlView *view, double range, PlGpuLight *out, guint max)
+pl_select_hw_lights (const PlScene *scene, const PlView *view, double range, PlGpuLight *out, guint *indices,
+                     guint max)
 {
   double score[PL_HW_MAX_LIGHTS];
   guint idx[PL_HW_MAX_LIGHTS];
@@ -99,7 +100,10 @@ pl_select_hw_lights (const PlScene *scene, const PlView *view, double range, PlG
       idx[k] = i;
     }
   for (guint k = 0; k < n; k++)
-    pl_gpu_light_from_scene (scene, idx[k], &out[k]);
+    {
+      pl_gpu_light_from_scene (scene, idx[k], &out[k]);
+      indices[k] = idx[k];
+    }
   (void) range;
   return n;
 }

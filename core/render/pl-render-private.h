@@ -83,11 +83,15 @@ struct _PlRenderer {
 
   PlSwLighting   *swl;
   PlIllumination *illum;
+  guint hw_lights[PL_HW_MAX_LIGHTS];   /* scene lights uploaded by the last hw frame */
+  guint n_hw_lights;
 };
 
 /* pl-gl-program.c */
 gboolean pl_gl_check_context     (GError **error);
 GLuint   pl_gl_program_new       (const char *vertex, const char *fragment, GError **error);
+GLuint   pl_gl_program_from_source (const char *vertex_name, const char *vertex_src,
+                                    const char *fragment_name, const char *fragment_src, GError **error);
 gboolean pl_scene_program_init   (PlSceneProgram *p, const char *vertex, GError **error);
 void     pl_scene_program_clear  (PlSceneProgram *p);
 /* view-projection of `view` into a column-major float[16] */
@@ -99,7 +103,7 @@ double   pl_light_attenuation    (double d, double range);
 void     pl_gpu_light_from_scene (const PlScene *scene, guint light, PlGpuLight *out);
 /* Picks the at most `max` lights that matter most at the eye (hw path). Returns the count. */
 guint    pl_select_hw_lights     (const PlScene *scene, const PlView *view, double range,
-                                  PlGpuLight *out, guint max);
+                                  PlGpuLight *out, guint *indices, guint max);
 PlSwLighting *pl_sw_lighting_new (const PlScene *scene, const PlModel *model, double range);
 void     pl_sw_lighting_free     (PlSwLighting *swl);
 /* Rebuilds the per-owner candidate light lists (lights or range changed). */
@@ -118,12 +122,13 @@ guint    pl_sw_lighting_n_lights (PlSwLighting *swl);
 PlIllumination *pl_illumination_new  (const PlScene *scene, const PlModel *model,
                                       const PlRenderOptions *opt, GError **error);
 void     pl_illumination_free        (PlIllumination *il);
-/* Draws the shadow decals of the architecture triangles in `runs` and the
- * floor reflection quads of the view; depth test on, depth writes off.
- * `drawn` marks the triangles the frame draws (NULL: all of them). */
+/* Draws the shadow decals of the lamps in `lights` (scene indices: the ones
+ * that lit this frame; NULL: every lamp) in drawn cells, and the floor
+ * reflection quads of the view; depth test on, depth writes off. `drawn`
+ * marks the triangles the frame draws (NULL: all of them). */
 void     pl_illumination_draw        (PlIllumination *il, const PlRenderOptions *opt, const PlView *view,
                                       const float view_proj[16], const PlBitset *drawn,
-                                      const PlRunList *runs, PlRenderStats *stats);
+                                      const guint *lights, guint n_lights, PlRenderStats *stats);
 
 /* pl-renderer-draw.c: the runs a visible set selects (sorted, coalesced);
  * also leaves the selection in r->tri_mark when set != NULL. */

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "pl-id-pass.h"
 #include "pl-render-private.h"
 
 /* Per-frame drawing: from a PlVisibleSet to triangle runs, optional CPU
@@ -83,8 +84,13 @@ pl_renderer_collect_runs (PlRenderer *r, const PlVisibleSet *set, PlRunList *out
     }
   PlBitset *mark = &r->tri_mark;
   pl_bitset_reset (mark);
-  mark_owners (mark, &set->cells, m->cell_tris, m->n_cells);
-  mark_owners (mark, &set->doors, m->door_tris, m->n_openings);
+  /* A polygon-level set lists its architecture and door triangles; its cell
+   * and door bits only say what was visited (pl-cull.h, pl-reference.h). */
+  if (!set->polygon_level)
+    {
+      mark_owners (mark, &set->cells, m->cell_tris, m->n_cells);
+      mark_owners (mark, &set->doors, m->door_tris, m->n_openings);
+    }
   mark_owners (mark, &set->objects, m->object_tris, m->n_objects);
   for (guint i = 0; i < set->polygons.n; i++)
     if (set->polygons.v[i] < r->n_triangles)
@@ -116,6 +122,19 @@ pl_renderer_collect_runs (PlRenderer *r, const PlVisibleSet *set, PlRunList *out
   runs_push (out, start, len);
 }
 
+gboolean
+pl_visible_set_draws_whole (const PlVisibleSet *set, const PlTriOwner *o)
+{
+  const PlBitset *b;
+  if (o->kind == PL_OWNER_OBJECT)
+    b = &set->objects;
+  else if (set->polygon_level)
+    return FALSE;
+  else
+    b = o->kind == PL_OWNER_CELL ? &set->cells : &set->doors;
+  return o->index < b->n_bits && pl_bitset_get (b, o->index);
+}
+
 guint
 pl_renderer_count_triangles (const PlModel *m, const PlVisibleSet *set)
 {
@@ -123,11 +142,11 @@ pl_renderer_count_triangles (const PlModel *m, const PlVisibleSet *set)
     return pl_model_n_triangles (m);
   guint n = 0;
   const struct { const PlBitset *b; const PlRange *r; guint n; } groups[3] = {
+    { &set->objects, m->object_tris, m->n_objects },
     { &set->cells, m->cell_tris, m->n_cells },
     { &set->doors, m->door_tris, m->n_openings },
-    { &set->objects, m->object_tris, m->n_objects },
   };
-  for (guint g = 0; g < 3; g++)
+  for (guint g = 0; g < (set->polygon_level ? 1u : 3u); g++)
     for (guint i = 0; i < MIN (groups[g].n, groups[g].b->n_bits); i++)
       if (pl_bitset_get (groups[g].b, i))
         n += groups[g].r[i].count;
@@ -136,9 +155,7 @@ pl_renderer_count_triangles (const PlModel *m, const PlVisibleSet *set)
       guint t = set->polygons.v[i];
       if (t >= pl_model_n_triangles (m))
         continue;
-      const PlTriOwner *o = &m->owners[t];
-      const PlBitset *b = o->kind == PL_OWNER_CELL ? &set->cells : o->kind == PL_OWNER_DOOR ? &set->doors : &set->objects;
-      if (o->index >= b->n_bits || !pl_bitset_get (b, o->index))
+      if (!pl_visible_set_draws_whole (set, &m->owners[t]))
         n++;
     }
   return n;
@@ -186,9 +203,14 @@ choose_submit (const PlRenderOptions *opt, const PlRunList *runs, guint triangle
   return runs->n <= 64 || triangles / MAX (runs->n, 1u) >= 256 ? PL_SUBMIT_MULTI_DRAW : PL_SUBMIT_STREAM;
 }
 
+/* Issues the draw. The CPU-side preparation (index stream, run tables and
+ * their upload) is added to *cpu_ns; the draw call itself is not, because on
+ * llvmpipe it is where the "GPU" work (vertex shading, binning) runs. */
 static guint
-submit (PlRenderer *r, const PlRunList *runs, guint triangles, gboolean separate, guint *draw_calls)
+submit (PlRenderer *r, const PlRunList *runs, guint triangles, gboolean separate, guint *draw_calls,
+        guint64 *cpu_ns)
 {
+  guint64 t0 = now_ns ();
   const guint32 *idx = r->model->mesh.indices.v;
   if (runs->n == 0)
     return 0;
@@ -215,6 +237,7 @@ submit (PlRenderer *r, const PlRunList *runs, guint triangles, gboolean separate
       glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, separate ? r->ebo_sep_stream : r->ebo_stream);
       /* Orphaning upload: the driver may still read last frame's indices. */
       glBufferData (GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr) (n * sizeof (guint32)), r->stream.v, GL_STREAM_DRAW);
+      *cpu_ns += now_ns () - t0;
       glDrawElements (GL_TRIANGLES, (GLsizei) n, GL_UNSIGNED_INT, NULL);
       *draw_calls += 1;
     }
@@ -226,6 +249,7 @@ submit (PlRenderer *r, const PlRunList *runs, guint triangles, gboolean separate
           PL_ARRAY_APPEND (r->md_firsts, (GLint) (3 * runs->v[k].first));
           PL_ARRAY_APPEND (r->md_counts, (GLsizei) (3 * runs->v[k].count));
         }
+      *cpu_ns += now_ns () - t0;
       glMultiDrawArrays (GL_TRIANGLES, r->md_firsts.v, r->md_counts.v, (GLsizei) runs->n);
       *draw_calls += 1;
     }
@@ -238,6 +262,7 @@ submit (PlRenderer *r, const PlRunList *runs, guint triangles, gboolean separate
           PL_ARRAY_APPEND (r->md_counts, (GLsizei) (3 * runs->v[k].count));
         }
       glBindBuffer (GL_ELEMENT_ARRAY_BUFFER, r->ebo_static);
+      *cpu_ns += now_ns () - t0;
       glMultiDrawElements (GL_TRIANGLES, r->md_counts.v, GL_UNSIGNED_INT,
                            (const void *const *) r->md_offsets.v, (GLsizei) runs->n);
       *draw_calls += 1;
@@ -260,7 +285,8 @@ setup_hw (PlRenderer *r, const PlView *view, const float vp[16], PlRenderStats *
   const PlSceneProgram *p = &r->hw;
   PlGpuLight lights[PL_HW_MAX_LIGHTS];
   guint max = PL_HW_MAX_LIGHTS - (r->opt.headlight ? 1 : 0);
-  guint n = pl_select_hw_lights (r->scene, view, r->opt.light_range, lights, max);
+  guint n = pl_select_hw_lights (r->scene, view, r->opt.light_range, lights, r->hw_lights, max);
+  r->n_hw_lights = n;
   float pos[PL_HW_MAX_LIGHTS * 3], col[PL_HW_MAX_LIGHTS * 3], z[PL_HW_MAX_LIGHTS * 2];
   for (guint i = 0; i < n; i++)
     {
@@ -352,17 +378,18 @@ pl_renderer_draw (PlRenderer *r, const PlView *view, const PlVisibleSet *set,
     setup_sw (r, view, vp, draw_runs, separate, st);
   else
     setup_hw (r, view, vp, st);
-  st->triangles = submit (r, draw_runs, triangles, separate, &st->draw_calls);
   cpu += now_ns () - t0;
+  st->triangles = submit (r, draw_runs, triangles, separate, &st->draw_calls, &cpu);
 
   if (r->illum != NULL)
     {
-      t0 = now_ns ();
-      glEnable (GL_CULL_FACE);
-      if (!r->opt.backface_cull)
+      if (r->opt.backface_cull)
+        glEnable (GL_CULL_FACE);
+      else
         glDisable (GL_CULL_FACE);
-      pl_illumination_draw (r->illum, &r->opt, view, vp, set != NULL ? &r->tri_mark : NULL, &r->runs, st);
-      cpu += now_ns () - t0;
+      /* hw: subtract only the lamps the shader used; sw lit with all of them. */
+      pl_illumination_draw (r->illum, &r->opt, view, vp, set != NULL ? &r->tri_mark : NULL,
+                            sw ? NULL : r->hw_lights, r->n_hw_lights, st);
     }
 
   glBindVertexArray (0);

@@ -4,11 +4,13 @@
  * (pl-egl.h). Same code, same figures.
  *
  * The renderer uploads the PlModel once into static buffers and per frame
- * draws exactly one PlVisibleSet: the architecture ranges of set->cells, the
- * door leaves of set->doors, the whole objects of set->objects and, for
- * polygon-level sets, the triangles listed in set->polygons. It never culls
- * by itself beyond optional back-face culling, so what a culler decided is
- * what reaches the GPU.
+ * draws exactly one PlVisibleSet: the whole objects of set->objects and, for
+ * object-level sets, the architecture ranges of set->cells and the door
+ * leaves of set->doors; for polygon-level sets, instead of cells and doors,
+ * the triangles listed in set->polygons (the cell and door bits of such a
+ * set record what was visited: the rules of pl_reference_check()). It never
+ * culls by itself beyond optional back-face culling, so what a culler
+ * decided is what reaches the GPU.
  *
  * Camera convention (shared with pl_wedge_from_view() in core/pl-wedge.h and
  * with the pixel reference): eye at view->eye, looking along
@@ -89,7 +91,9 @@ typedef struct {
   guint   lights;         /* lights that contributed (hw: uploaded; sw: considered) */
   guint   decal_triangles;/* shadow-map triangles drawn */
   guint   reflections;    /* floor reflection quads drawn */
-  guint64 cpu_ns;         /* CPU work of this draw: lighting, index building, uploads */
+  guint64 cpu_ns;         /* CPU preparation of this draw: run building, back-face culling,
+                           * software lighting, index streams and their upload; not the
+                           * draw calls (on llvmpipe those do the rasteriser's work) */
 } PlRenderStats;
 
 typedef struct _PlRenderer PlRenderer;
@@ -139,14 +143,12 @@ guint       pl_renderer_count_triangles (const PlModel *model, const PlVisibleSe
 void        pl_view_matrix           (const PlView *view, float out[16]);
 void        pl_projection_matrix     (const PlView *view, float out[16]);
 
-/* The view of frame `frame` of `path` for a width × height image: eye, yaw
- * and pitch from pl_path_sample(), path->fov, aspect width / height, near
- * 0.05 m, far 500 m, and the storey whose floor is the highest one at or
- * below the eye (storey 0 when the eye is below every floor). */
+/* The view of frame `frame` of `path` for a width × height image: exactly
+ * pl_reference_path_view() (eye, yaw, pitch, path->fov, near 0.05 m, far
+ * 1000 m, its storey rule), with aspect width / height, so the renderer,
+ * `verify --pixel`, the benchmark and the tests agree on every frame. */
 void        pl_view_from_path        (PlView *view, const PlScene *scene, const PlPath *path,
                                       guint frame, guint width, guint height);
-/* The storey rule above, on its own. */
-guint       pl_scene_storey_at       (const PlScene *scene, double z);
 
 /* The GL_RENDERER and GL_VERSION strings of the current context (static strings from GL). */
 const char *pl_renderer_gl_renderer  (PlRenderer *renderer);
