@@ -52,6 +52,9 @@ subdir('core')
 if epoxy_dep.found() and egl_dep.found()
   subdir('core/render')
 endif
+if cairo_dep.found()
+  subdir('core/draw')
+endif
 subdir('resources')
 if gtk_dep.found() and is_variable('portolan_render_dep')
   subdir('ui')

@@ -11,6 +11,11 @@ tool_sources += files('tool-verify.c', 'tool-bench.c')
 tool_sources += files('tool-stats.c')
 # renderer: verify --pixel (and bench) link it when it is built; it defines PL_HAVE_RENDER
 tool_deps = [portolan_dep] + (is_variable('portolan_render_dep') ? [portolan_render_dep] : [])
+# plan: the plan painter (PL_HAVE_DRAW) when cairo is there
+if is_variable('portolan_draw_dep')
+  tool_sources += files('tool-plan.c')
+  tool_deps += [portolan_draw_dep]
+endif
 
 portolan_tool = executable('portolan-tool', tool_sources,
   dependencies: tool_deps,

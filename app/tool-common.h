@@ -38,5 +38,6 @@ int tool_stats    (int argc, char **argv);
 int tool_generate (int argc, char **argv);
 int tool_verify   (int argc, char **argv);
 int tool_bench    (int argc, char **argv);
+int tool_plan     (int argc, char **argv);   /* only with PL_HAVE_DRAW */
 
 G_END_DECLS

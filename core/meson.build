@@ -11,7 +11,7 @@ core_sources = files(
 # catalog meshes
 core_sources += files('pl-mesh-sweep.c', 'pl-furniture.c', 'pl-furniture-office.c', 'pl-furniture-home.c', 'pl-furniture-fixtures.c')
 # scene I/O and validation
-core_sources += files('pl-scene-io.c', 'pl-scene-write.c', 'pl-scene-validate.c', 'pl-json-locate.c')
+core_sources += files('pl-scene-io.c', 'pl-json-read.c', 'pl-scene-write.c', 'pl-scene-validate.c', 'pl-json-locate.c')
 # model building
 core_sources += files('pl-model.c', 'pl-model-walls.c')
 # generators
@@ -19,9 +19,11 @@ core_sources += files('pl-generate.c', 'pl-generate-plan.c', 'pl-generate-depart
 # culling
 core_sources += files('pl-wedge.c', 'pl-vfc.c', 'pl-dv.c', 'pl-dv-trace.c', 'pl-cull.c', 'pl-cull-locate.c')
 # pvs and references
-core_sources += files('pl-pvs.c', 'pl-pvs-stab.c', 'pl-reference.c', 'pl-reference-sweep.c')
+core_sources += files('pl-pvs.c', 'pl-pvs-stab.c', 'pl-reference.c', 'pl-reference-walls.c', 'pl-reference-sweep.c', 'pl-reference-check.c')
 # editing: undoable commands, gravity placement, cutting openings
 core_sources += files('pl-command.c', 'pl-placement.c', 'pl-edit-opening.c', 'pl-walk.c')
+# statistics: per-frame records and their CSV (plan and statistics panels)
+core_sources += files('pl-stats-log.c')
 
 core_deps = [glib_dep, gio_dep, cjson_dep, m_dep, thread_dep]
 core_inc = include_directories('.')

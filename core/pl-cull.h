@@ -59,8 +59,10 @@ typedef struct {
   PlBitset     doors;       /* door leaves (per opening) drawn */
   gboolean     polygon_level;
   /* Polygon level only: the triangle ids to draw (architecture, doors and the
-   * objects that were tested per triangle). Objects wholly inside a wedge are
-   * listed in `objects` and drawn whole, not repeated here. */
+   * objects that were tested per triangle). Objects wholly inside a wedge skip
+   * the wedge test but are back-face culled, so they too appear here triangle
+   * by triangle. Cell and door bits of a polygon-level set only say what was
+   * visited; objects still set in `objects` are drawn whole. */
   PL_ARRAY (guint32) polygons;
   PlCullStats  stats;
 } PlVisibleSet;

@@ -291,9 +291,30 @@ list_cell_wedges (PlCuller *c, guint cell)
     list_wedge (c, (guint) v);
 }
 
+/* Appends the triangles of `tris` that face the eye to out->polygons. */
+static guint
+front_triangles (DvRun *r, PlRange tris, PlVec3 eye)
+{
+  const PlModel *m = r->c->model;
+  const PlVertex *vx = m->mesh.vertices.v;
+  const guint32 *ix = m->mesh.indices.v;
+  guint kept = 0;
+  for (guint t = tris.first; t < tris.first + tris.count; t++)
+    {
+      r->out->stats.polygons_tested++;
+      if (tri_front (vx[ix[3 * t]].position, vx[ix[3 * t + 1]].position, vx[ix[3 * t + 2]].position, eye))
+        {
+          PL_ARRAY_APPEND (r->out->polygons, t);
+          kept++;
+        }
+    }
+  return kept;
+}
+
 static void
 polygon_pass (DvRun *r, PlVec3 eye)
 {
+  const PlVec3 view_eye = eye;
   PlCuller *c = r->c;
   const PlModel *m = c->model;
   PlVisibleSet *out = r->out;
@@ -314,12 +335,11 @@ polygon_pass (DvRun *r, PlVec3 eye)
       if (test_triangles (r, m->door_tris[o], eye, TRUE) == 0)
         pl_bitset_unset (&out->doors, o);
     }
+  /* Objects wholly inside a wedge skip the wedge test but not the back-face
+   * test: about half of a closed mesh faces away, and culling it here is one
+   * dot product per triangle (paper §5 gets it from the lighting dot product). */
   for (guint i = 0; i < c->accepted_objects.n; i++)
-    {
-      guint o = c->accepted_objects.v[i];
-      pl_bitset_set (&out->objects, o);
-      out->stats.triangles_drawn += m->object_tris[o].count;
-    }
+    out->stats.polygons_accepted += front_triangles (r, m->object_tris[c->accepted_objects.v[i]], view_eye);
   out->stats.objects_accepted = c->accepted_objects.n;
   for (guint i = 0; i < c->partial_objects.n; i++)
     {

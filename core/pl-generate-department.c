@@ -17,7 +17,6 @@
 #include <string.h>
 
 #include "pl-generate-private.h"
-#include "pl-scene-index.h"
 
 #define MODULE       3.5
 #define PLATE_W      56.0
@@ -353,6 +352,6 @@ _pl_generate_department (const PlGenerateOptions *options, PlCatalog *catalog, G
   pl_plan_clear (&d.plan);
   if (!ok)
     return NULL;
-  pl_scene_finish_indexed (s);
+  pl_scene_finish (s);
   return g_steal_pointer (&s);
 }

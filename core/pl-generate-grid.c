@@ -17,7 +17,6 @@
 #include <string.h>
 
 #include "pl-generate-private.h"
-#include "pl-scene-index.h"
 
 #define ROOM_W     3.5      /* module: width of a one-module room */
 #define ROOM_D     5.0
@@ -394,6 +393,6 @@ _pl_generate_grid (const PlGenerateOptions *options, PlCatalog *catalog, GError 
   pl_plan_clear (&g.plan);
   if (!ok)
     return NULL;
-  pl_scene_finish_indexed (scene);
+  pl_scene_finish (scene);
   return g_steal_pointer (&scene);
 }

@@ -66,6 +66,10 @@ void  _pl_model_grid_query    (PlModelBuilder *b, const PlModelGrid *g, guint *s
  * b->pieces. Pieces outside every cell (the outer face of an exterior wall)
  * are dropped. */
 void  _pl_model_add_wall      (PlModelBuilder *b, guint wall);
+/* Top of a cell's block: its ceiling, or for a cell open above (below a stair
+ * portal) the floor of the storey above, so the stairwell's walls close the
+ * gap of the slab between storeys and nothing can be seen through it. */
+double _pl_model_cell_top     (const PlScene *s, const PlCell *cell);
 
 /* Clips the convex planar polygon p[0..n) with outward `normal` to the prism
  * of cell `cell` (its vertical edge planes and floor..ceiling z) and appends

@@ -323,6 +323,14 @@ _pl_model_add_wall (PlModelBuilder *b, guint wall)
   _pl_model_grid_query (b, &b->cell_grids[w->storey], b->cell_stamp, &box);
   if (b->candidates.n == 0)
     return;
+  /* A wall of a stairwell open above rises through the slab to the next
+   * floor; the pieces above the ceiling of its other cells are clipped off. */
+  for (guint k = 0; k < b->candidates.n; k++)
+    f.h = MAX (f.h, _pl_model_cell_top (s, &s->cells.v[b->candidates.v[k]]) - f.z0);
+  /* Its top then lies in the upper floor's plane, where the stairwell above
+   * has no floor: it must close the threshold of a door up there. */
+  if (f.h > w->height)
+    f.top_visible = TRUE;
   b->candidates.n = 0;
   gboolean hide_a = cap_hidden (&f, wall, 0), hide_b = cap_hidden (&f, wall, 1);
 
@@ -443,9 +451,11 @@ clip_edge (const PlVec3 *in, guint n, PlVec2 ea, PlVec2 eb, PlVec3 normal, PlVec
 
 /* Clips against the horizontal plane z = h keeping z >= h (up > 0) or
  * z <= h (up < 0). Comparisons of z are exact; a polygon in the plane is
- * kept when it faces into the block. Returns a count or CLIP_WHOLE. */
+ * kept when it faces into the block, or always when `keep_in_plane` (the
+ * open top of a stairwell, whose wall tops are seen from the storey above).
+ * Returns a count or CLIP_WHOLE. */
 static guint
-clip_z (const PlVec3 *in, guint n, double h, int up, PlVec3 normal, PlVec3 *out)
+clip_z (const PlVec3 *in, guint n, double h, int up, PlVec3 normal, gboolean keep_in_plane, PlVec3 *out)
 {
   int o[n];
   gboolean pos = FALSE, neg = FALSE;
@@ -457,7 +467,7 @@ clip_z (const PlVec3 *in, guint n, double h, int up, PlVec3 normal, PlVec3 *out)
       neg = neg || o[i] < 0;
     }
   if (!pos && !neg)
-    return up * normal.z > 0 ? CLIP_WHOLE : 0;
+    return up * normal.z > 0 || keep_in_plane ? CLIP_WHOLE : 0;
   if (!neg)
     return CLIP_WHOLE;
   if (!pos)
@@ -477,6 +487,14 @@ clip_z (const PlVec3 *in, guint n, double h, int up, PlVec3 normal, PlVec3 *out)
         }
     }
   return m;
+}
+
+double
+_pl_model_cell_top (const PlScene *s, const PlCell *cell)
+{
+  if (!cell->has_ceiling && cell->storey + 1 < s->storeys.n)
+    return MAX (pl_scene_floor_z (s, cell->storey + 1), pl_scene_ceiling_z (s, cell->storey));
+  return pl_scene_ceiling_z (s, cell->storey);
 }
 
 void
@@ -503,9 +521,9 @@ _pl_model_clip_to_cell (PlModelBuilder *b, const PlVec3 *p, guint n, PlVec3 norm
       if (i < k)
         r = clip_edge (cur, m, c->polygon.v[i], c->polygon.v[(i + 1) % k], normal, buf[which]);
       else if (i == k)
-        r = clip_z (cur, m, pl_scene_floor_z (s, c->storey), +1, normal, buf[which]);
+        r = clip_z (cur, m, pl_scene_floor_z (s, c->storey), +1, normal, FALSE, buf[which]);
       else
-        r = clip_z (cur, m, pl_scene_ceiling_z (s, c->storey), -1, normal, buf[which]);
+        r = clip_z (cur, m, _pl_model_cell_top (s, c), -1, normal, !c->has_ceiling, buf[which]);
       if (r == CLIP_WHOLE)
         continue;
       m = r;

@@ -23,6 +23,10 @@ static const guint8 handle_rgba[4] = { 170, 172, 178, 255 };
 #define LEAF_THICKNESS 0.04
 #define LEAF_GAP       0.005
 #define LEAF_FLOOR_GAP 0.01
+/* A closed leaf instead overlaps the jambs and the lintel by this much and
+ * meets the floor: a closed door is a portal that blocks sight, so the model
+ * must not leave slits that the GPU (and the pixel reference) could see through. */
+#define LEAF_STOP      0.01
 
 /* ---- uniform grid ------------------------------------------------------ */
 
@@ -342,8 +346,8 @@ leaf_box (PlMesh *m, const LeafFrame *f, double a0, double a1, double g0, double
 }
 
 /* Appends the leaf of door `opening` posed by its open state: a slab the
- * opening's width less the gaps, LEAF_THICKNESS thick, centred in the wall
- * when closed, swung 90° about the hinge to the swing side when open, with a
+ * opening's width less the gaps when open (more than the opening, see
+ * LEAF_STOP, when closed), LEAF_THICKNESS thick, centred in the wall when closed, swung 90° about the hinge to the swing side when open, with a
  * lever handle on each face near the free edge. The triangle and vertex
  * counts depend only on the opening existing, never on its state. Returns
  * FALSE (appending nothing) for windows and openings on no wall. */
@@ -362,9 +366,11 @@ add_door_leaf (PlMesh *m, const PlScene *s, guint opening)
   PlVec2 n = pl_vec2 (-d.y, d.x);
   double u0 = CLAMP (op->offset, 0, len), u1 = CLAMP (op->offset + op->width, u0, len);
   double head = CLAMP (op->head, 0, w->height);
-  double width = MAX (u1 - u0 - 2 * LEAF_GAP, 0);
+  double gap = op->open ? LEAF_GAP : -LEAF_STOP;
+  double floor_gap = op->open ? LEAF_FLOOR_GAP : 0;
+  double width = MAX (u1 - u0 - 2 * gap, 0);
   double e = op->hinge == PL_HINGE_END ? -1 : 1, sw = op->swing < 0 ? -1 : 1;
-  double uh = (op->hinge == PL_HINGE_END ? u1 : u0) + e * LEAF_GAP;
+  double uh = (op->hinge == PL_HINGE_END ? u1 : u0) + e * gap;
 
   LeafFrame f;
   f.pivot = pl_vec2_add (pl_vec2_add (w->a, pl_vec2_scale (d, uh)), pl_vec2_scale (n, sw * LEAF_THICKNESS / 2));
@@ -379,8 +385,8 @@ add_door_leaf (PlMesh *m, const PlScene *s, guint opening)
       f.A = pl_vec2_scale (d, e);
       f.C = pl_vec2_scale (n, sw);
     }
-  double zt = MAX (head - LEAF_GAP, LEAF_FLOOR_GAP);
-  leaf_box (m, &f, 0, width, -LEAF_THICKNESS, 0, LEAF_FLOOR_GAP, zt, leaf_rgba);
+  double zt = MAX (MIN (head - gap, w->height), LEAF_FLOOR_GAP);
+  leaf_box (m, &f, 0, width, -LEAF_THICKNESS, 0, floor_gap, zt, leaf_rgba);
 
   /* Handle: rose, neck and lever on each face, levers pointing at the hinge. */
   double ah = width - MIN (0.07, width / 4), ll = MIN (0.12, width / 2);
@@ -588,7 +594,8 @@ pl_model_build (const PlScene *s)
         add_cap (&m->mesh, cell, zc, TRUE);
       range_end (m, &m->cell_tris[c], &m->cell_verts[c], PL_OWNER_CELL, c);
       m->cell_blocks[c].min = pl_vec3 (cell->bounds.min.x, cell->bounds.min.y, zf);
-      m->cell_blocks[c].max = pl_vec3 (cell->bounds.max.x, cell->bounds.max.y, zc);
+      m->cell_blocks[c].max = pl_vec3 (cell->bounds.max.x, cell->bounds.max.y,
+                                       ok ? _pl_model_cell_top (s, cell) : 0);
     }
   g_free (start);
   g_free (order);

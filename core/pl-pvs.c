@@ -158,7 +158,7 @@ reserve (Ctx *c)
   guint need = c->L.n + 2;
   c->L.v = pl_array_reserve (c->L.v, &c->L.cap, need, sizeof (PlVec2));
   c->R.v = pl_array_reserve (c->R.v, &c->R.cap, need, sizeof (PlVec2));
-  c->scratch.v = pl_array_reserve (c->scratch.v, &c->scratch.cap, 4 * need + 8, sizeof (PlVec2));
+  c->scratch.v = pl_array_reserve (c->scratch.v, &c->scratch.cap, 4 * need + 32, sizeof (PlVec2));
 }
 
 static void

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* pl-reference-private.h: internals of the 2D reference, shared by
- * pl-reference-sweep.c (occluders, angular sweep, pieces) and pl-reference.c
- * (queries, results, comparison). */
+ * pl-reference-walls.c (occluders), pl-reference-sweep.c (angular sweep,
+ * pieces), pl-reference.c (queries, truly visible sets) and
+ * pl-reference-check.c (comparison with a culler's set, views). */
 #pragma once
 
 #include "pl-reference.h"
@@ -110,8 +111,9 @@ struct _PlReference {
   PL_ARRAY (PlVec2) tmp;
 };
 
-/* Derives occluders and object hulls when the scene moved on. */
+/* Derives the occluders when the scene moved on (pl-reference-walls.c). */
 void   _pl_reference_prepare (PlReference *ref);
+void   _pl_reference_free_storeys (PlReference *ref);
 /* Runs the sweep for the view in ref (eye, wedge set): fills layers and pieces. */
 void   _pl_reference_sweep   (PlReference *ref, guint eye_storey);
 /* Sweep angle of an eye-relative direction, in the range of the current wedge. */

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* pl-reference.c: queries against the visibility region of a view, the
- * truly visible sets, and the comparison of a culler's set with them (see
- * pl-reference.h for the definitions and the one tolerance). */
+/* pl-reference.c: the reference object, object hulls, queries against the
+ * visibility region of a view and the truly visible sets (see pl-reference.h
+ * for the definitions and the one tolerance). */
 #define G_LOG_DOMAIN "pl-reference"
 #include "config.h"
 
@@ -10,6 +10,7 @@
 
 #include "pl-reference-private.h"
 #include "pl-pvs-private.h"
+#include "pl-catalog.h"
 #include "pl-geom.h"
 
 PlReference *
@@ -30,12 +31,7 @@ pl_reference_free (PlReference *ref)
 {
   if (ref == NULL)
     return;
-  for (guint i = 0; i < ref->n_storeys; i++)
-    {
-      PL_ARRAY_CLEAR (ref->storeys[i].segs);
-      PL_ARRAY_CLEAR (ref->storeys[i].rects);
-    }
-  g_free (ref->storeys);
+  _pl_reference_free_storeys (ref);
   g_free (ref->object_hull);
   g_free (ref->object_hull_start);
   PL_ARRAY_CLEAR (ref->vsegs);
@@ -93,7 +89,6 @@ pl_reference_piece (const PlReference *ref, guint i, PlVec2 *v, guint *n, guint 
  * the catalog mesh (local, small coordinates) and the object's transform in
  * double precision, so that it does not inherit the model's float rounding
  * far from the origin. Same transform as pl_mesh_append_transformed(). */
-#include "pl-catalog.h"
 
 static void
 prepare_hulls (PlReference *ref)
@@ -168,7 +163,11 @@ clip_piece (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, 
       double len = sqrt (pl_vec2_dot (e, e));
       if (!(len > 0))
         continue;
-      double slack = (piece->n == 4 && k == 3 ? -fabs (slack_eps) : slack_eps) * len;
+      /* Edges 0 and 2 are rays from the eye (the wedge's bounds or directions
+       * between pieces): exact geometry, so the scene's eps_geom; edge 1 is
+       * the occluder, where float faces meet double walls: the caller's eps. */
+      double e_k = k == 1 ? slack_eps : copysign (MIN (fabs (slack_eps), ref->eps_geom), slack_eps);
+      double slack = (piece->n == 4 && k == 3 ? -fabs (slack_eps) : e_k) * len;
       guint m = 0;
       for (guint i = 0; i < n; i++)
         {
@@ -192,22 +191,46 @@ static gboolean
 clip_meets (PlReference *ref, const PlVec2 *q, guint nq, const RefPiece *piece, double eps, int mode)
 {
   PlVec2 *res;
+  /* A piece whose far side has shrunk to a point (a sliver of rounding
+   * width) is the segment from the eye, with no area: edges of zero length
+   * would otherwise leave a strip of clipping half-planes unbounded. */
+  for (guint k = 0; k < piece->n; k++)
+    {
+      PlVec2 a = piece->v[k], b = piece->v[(k + 1) % piece->n];
+      PlVec2 d = pl_vec2_sub (b, a);
+      double scale = MAX (pl_vec2_dot (a, a), pl_vec2_dot (b, b));
+      if (pl_vec2_dot (d, d) <= 1e-24 * scale)
+        {
+          if (mode == MEET_AREAL || piece->n == 4)
+            return FALSE;
+          /* The segment from the apex to the far side. */
+          PlVec2 e0 = piece->v[0], e1 = k == 0 ? piece->v[2] : piece->v[1];
+          double e2 = eps * eps;
+          for (guint i = 0; i < nq; i++)
+            if (pl_point_segment_dist2 (e0, e1, q[i]) <= e2 ||
+                pl_segments_intersect (e0, e1, q[i], q[(i + 1) % nq]))
+              return TRUE;
+          return FALSE;
+        }
+    }
   if (mode == MEET_AREAL)
     return clip_piece (ref, q, nq, piece, -eps, &res) > 0;
   if (clip_piece (ref, q, nq, piece, 0, &res) > 0)
     return TRUE;
   if (piece->n == 4)
     return FALSE;
-  /* Within eps of a layer-0 piece: point-to-edge distances both ways. */
+  /* Within eps of the occluder side of a layer-0 piece (its edge 1; the
+   * rays from the eye are exact and were clipped above): point-to-segment
+   * distances both ways. */
   double e2 = eps * eps;
+  PlVec2 f0 = piece->v[1], f1 = piece->v[2];
   for (guint i = 0; i < nq; i++)
-    for (guint k = 0; k < piece->n; k++)
-      if (pl_point_segment_dist2 (piece->v[k], piece->v[(k + 1) % piece->n], q[i]) <= e2)
-        return TRUE;
-  for (guint k = 0; k < piece->n; k++)
-    for (guint i = 0; i < nq; i++)
-      if (pl_point_segment_dist2 (q[i], q[(i + 1) % nq], piece->v[k]) <= e2)
-        return TRUE;
+    if (pl_point_segment_dist2 (f0, f1, q[i]) <= e2)
+      return TRUE;
+  for (guint i = 0; i < nq; i++)
+    if (pl_point_segment_dist2 (q[i], q[(i + 1) % nq], f0) <= e2 ||
+        pl_point_segment_dist2 (q[i], q[(i + 1) % nq], f1) <= e2)
+      return TRUE;
   return FALSE;
 }
 
@@ -359,8 +382,9 @@ tri_points (const PlModel *m, guint t, PlVec2 *p, PlVec3 *v)
 }
 
 /* The eye is not strictly behind the triangle's plane: its signed distance
- * to the plane through the three (float) vertices, with the normal of their
- * counter-clockwise order computed in double, is at least -eps_tri. */
+ * to the plane through the three float vertices (the geometry exactly as
+ * drawn), with the normal of their counter-clockwise order computed in
+ * double, is at least -eps_geom: only double rounding is in doubt here. */
 static gboolean
 tri_faces_eye (const PlReference *ref, const PlVec3 *v)
 {
@@ -368,7 +392,7 @@ tri_faces_eye (const PlReference *ref, const PlVec3 *v)
   double len = sqrt (pl_vec3_dot (n, n));
   if (!(len > 0))
     return TRUE;
-  return pl_vec3_dot (n, pl_vec3_sub (ref->eye3, v[0])) >= -ref->eps_tri * len;
+  return pl_vec3_dot (n, pl_vec3_sub (ref->eye3, v[0])) >= -ref->eps_geom * len;
 }
 
 /* Whether triangle t's plan projection meets the region: a vertical face
@@ -520,157 +544,3 @@ pl_reference_run (PlReference *ref, const PlView *view, PlReferenceResult *out)
     }
 }
 
-/* ---- comparison ---- */
-
-void
-pl_reference_check (PlReference *ref, const PlReferenceResult *truth, const PlVisibleSet *set,
-                    PlReferenceCheck *out)
-{
-  const PlModel *m = ref->model;
-  guint n_tris = pl_model_n_triangles (m);
-  memset (out, 0, sizeof *out);
-  out->first_fn_object = out->first_fn_triangle = -1;
-  pl_bitset_reset (&ref->poly_objects);
-  if (set->polygon_level)
-    for (guint k = 0; k < set->polygons.n; k++)
-      {
-        guint t = set->polygons.v[k];
-        if (t >= n_tris)
-          continue;
-        pl_bitset_set (&ref->poly_bits, t);
-        if (m->owners[t].kind == PL_OWNER_OBJECT && m->owners[t].index < ref->poly_objects.n_bits)
-          pl_bitset_set (&ref->poly_objects, m->owners[t].index);
-      }
-  guint n_obj = MIN (m->n_objects, set->objects.n_bits);
-  for (guint o = 0; o < n_obj; o++)
-    {
-      if (pl_bitset_get (&set->objects, o))
-        {
-          out->drawn_objects++;
-          out->drawn_triangles += m->object_tris[o].count;
-        }
-      else if (o < ref->poly_objects.n_bits && pl_bitset_get (&ref->poly_objects, o))
-        out->drawn_objects++;
-    }
-  if (set->polygon_level)
-    out->drawn_triangles += set->polygons.n;
-  else
-    {
-      for (guint c = 0; c < MIN (m->n_cells, set->cells.n_bits); c++)
-        if (pl_bitset_get (&set->cells, c))
-          out->drawn_triangles += m->cell_tris[c].count;
-      for (guint i = 0; i < MIN (m->n_openings, set->doors.n_bits); i++)
-        if (pl_bitset_get (&set->doors, i))
-          out->drawn_triangles += m->door_tris[i].count;
-    }
-
-  out->visible_objects = truth->n_objects;
-  out->visible_triangles = truth->triangles.n;
-  /* A polygon-level set answers for triangles: an object none of whose
-   * triangles is truly visible (its hull meets the region, but every face
-   * that does is turned away) needs drawing only at object level. */
-  pl_bitset_reset (&ref->truth_tri_objects);
-  if (set->polygon_level)
-    for (guint k = 0; k < truth->triangles.n; k++)
-      {
-        PlTriOwner ow = m->owners[truth->triangles.v[k]];
-        if (ow.kind == PL_OWNER_OBJECT && ow.index < ref->truth_tri_objects.n_bits)
-          pl_bitset_set (&ref->truth_tri_objects, ow.index);
-      }
-  for (guint o = 0; o < truth->objects.n_bits; o++)
-    if (pl_bitset_get (&truth->objects, o) && !pl_reference_set_draws_object (ref, set, o) &&
-        (!set->polygon_level || (o < ref->truth_tri_objects.n_bits && pl_bitset_get (&ref->truth_tri_objects, o))))
-      {
-        if (out->fn_objects++ == 0)
-          out->first_fn_object = (gint) o;
-      }
-  for (guint k = 0; k < truth->triangles.n; k++)
-    {
-      guint t = truth->triangles.v[k];
-      PlTriOwner ow = m->owners[t];
-      gboolean drawn = set->polygon_level && pl_bitset_get (&ref->poly_bits, t);
-      if (!drawn && ow.kind == PL_OWNER_OBJECT)
-        drawn = ow.index < set->objects.n_bits && pl_bitset_get (&set->objects, ow.index);
-      else if (!drawn && !set->polygon_level && ow.kind == PL_OWNER_CELL)
-        drawn = ow.index < set->cells.n_bits && pl_bitset_get (&set->cells, ow.index);
-      else if (!drawn && !set->polygon_level && ow.kind == PL_OWNER_DOOR)
-        drawn = ow.index < set->doors.n_bits && pl_bitset_get (&set->doors, ow.index);
-      if (!drawn && out->fn_triangles++ == 0)
-        out->first_fn_triangle = (gint) t;
-    }
-  if (set->polygon_level)
-    for (guint k = 0; k < set->polygons.n; k++)
-      if (set->polygons.v[k] < n_tris)
-        pl_bitset_unset (&ref->poly_bits, set->polygons.v[k]);
-}
-
-gboolean
-pl_reference_set_draws_object (const PlReference *ref, const PlVisibleSet *set, guint o)
-{
-  if (o < set->objects.n_bits && pl_bitset_get (&set->objects, o))
-    return TRUE;
-  return set->polygon_level && o < ref->poly_objects.n_bits && pl_bitset_get (&ref->poly_objects, o);
-}
-
-/* ---- views ---- */
-
-void
-pl_reference_random_view (const PlScene *scene, GRand *rand, PlView *out)
-{
-  g_return_if_fail (scene->cells.n > 0);
-  const PlCell *c = &scene->cells.v[g_rand_int_range (rand, 0, (gint32) scene->cells.n)];
-  /* Uniform in a convex polygon: pick a fan triangle by area, then a point in it. */
-  double total = 0;
-  for (guint k = 1; k + 1 < c->polygon.n; k++)
-    total += fabs (pl_vec2_cross (pl_vec2_sub (c->polygon.v[k], c->polygon.v[0]),
-                                  pl_vec2_sub (c->polygon.v[k + 1], c->polygon.v[0])));
-  double pick = g_rand_double (rand) * total;
-  guint k = 1;
-  for (; k + 2 < c->polygon.n; k++)
-    {
-      double a = fabs (pl_vec2_cross (pl_vec2_sub (c->polygon.v[k], c->polygon.v[0]),
-                                      pl_vec2_sub (c->polygon.v[k + 1], c->polygon.v[0])));
-      if (pick < a)
-        break;
-      pick -= a;
-    }
-  double u = g_rand_double (rand), v = g_rand_double (rand);
-  if (u + v > 1)
-    u = 1 - u, v = 1 - v;
-  PlVec2 p0 = c->polygon.v[0];
-  PlVec2 p1 = c->polygon.n > 1 ? c->polygon.v[MIN (k, c->polygon.n - 1)] : p0;
-  PlVec2 p2 = c->polygon.n > 2 ? c->polygon.v[MIN (k + 1, c->polygon.n - 1)] : p1;
-  PlVec2 e = pl_vec2_add (p0, pl_vec2_add (pl_vec2_scale (pl_vec2_sub (p1, p0), u),
-                                           pl_vec2_scale (pl_vec2_sub (p2, p0), v)));
-  memset (out, 0, sizeof *out);
-  out->storey = c->storey;
-  out->eye = pl_vec3 (e.x, e.y, pl_scene_floor_z (scene, c->storey) + 1.6);
-  out->yaw = g_rand_double_range (rand, 0, 2 * G_PI);
-  out->pitch = 0;
-  out->fov = G_PI / 3;
-  out->aspect = 1.25;
-  out->near = 0.05;
-  out->far = 1000;
-}
-
-void
-pl_reference_path_view (const PlScene *scene, const PlPath *path, guint frame, PlView *out)
-{
-  memset (out, 0, sizeof *out);
-  pl_path_sample (path, frame, &out->eye, &out->yaw, &out->pitch);
-  out->fov = path->fov;
-  out->aspect = 1.25;
-  out->near = 0.05;
-  out->far = 1000;
-  guint best = 0;
-  double best_z = -G_MAXDOUBLE;
-  for (guint i = 0; i < scene->storeys.n; i++)
-    {
-      double z = scene->storeys.v[i].elevation;
-      if (z <= out->eye.z + 0.5 && z > best_z)
-        best = i, best_z = z;
-      else if (best_z == -G_MAXDOUBLE && z < scene->storeys.v[best].elevation)
-        best = i;
-    }
-  out->storey = best;
-}

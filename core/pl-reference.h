@@ -30,11 +30,19 @@
  * Ties and tolerance. The sweep orders directions exactly (pl_orient2d) and
  * ignores sight lines of zero angular width (a ray that passes exactly
  * through a corner where two solids touch sees nothing). "Meets the region"
- * is decided with one tolerance, towards visible: a shape counts as meeting
- * when it comes within eps of the region, eps = 1e-9 of the scene's scale for
- * the scene's double data (cells), plus 2^-22 of it for the model's float
- * vertices (objects, door leaves, triangles). "Not strictly behind" likewise
- * accepts a triangle whose plane passes within that eps of the eye.
+ * is decided with one tolerance, eps = 1e-9 of the scene's scale M (largest
+ * coordinate) for the scene's double data, plus 2^-22 M where the model's
+ * float faces meet the double walls. Areal shapes (cells, object hulls,
+ * door leaves, floors and other non-vertical triangles) meet the region when
+ * their interiors overlap it by eps: touching along an edge or at a point
+ * shows no pixel. Vertical faces (a segment in plan) meet it when they come
+ * within eps of it (towards visible: a face seen along the region's
+ * boundary counts), after losing 4 eps at each end so that a face hidden
+ * inside a solid does not count for touching the region at one end. The
+ * bounds of the wedge and the directions between pieces are exact rays, so
+ * only the scene's 1e-9 M applies there. "Not strictly behind" accepts a
+ * triangle whose plane (through its float vertices, the geometry as drawn,
+ * computed in double) passes within 1e-9 M of the eye.
  *
  * Independence: nothing here uses the cullers' code; only pl-geom's exact
  * orientation and the shared wedge of a view. */

@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "pl-scene-index.h"
-#include "pl-catalog.h"
 #include "pl-geom.h"
 
 /* One storey's buckets: cells of bucket k are items[start[k] .. start[k+1]),
@@ -177,80 +176,4 @@ pl_cell_index_query (PlCellIndex *idx, guint storey, const PlBox2 *box, const gu
   qsort (idx->out.v, idx->out.n, sizeof (guint), uint_cmp);
   *cells = idx->out.v;
   return idx->out.n;
-}
-
-/* Must match pl-scene.c's object_compute_bounds() operation for operation,
- * so both finish functions give bit-identical bounds (tests compare them). */
-static void
-object_bounds (const PlScene *s, PlObject *o)
-{
-  const PlFurnitureType *t = pl_catalog_get (s->catalog, o->type);
-  double c = cos (o->yaw), sn = sin (o->yaw);
-  double hx = t->half_extent.x * o->scale.x, hy = t->half_extent.y * o->scale.y;
-  const double corners[4][2] = { { -hx, -hy }, { hx, -hy }, { hx, hy }, { -hx, hy } };
-  PlBox2 b2 = pl_box2_empty ();
-  gboolean mirrored = (o->scale.x < 0) != (o->scale.y < 0);
-  for (guint k = 0; k < 4; k++)
-    {
-      guint j = mirrored ? 3 - k : k;
-      PlVec2 p = pl_vec2 (o->position.x + corners[j][0] * c - corners[j][1] * sn,
-                          o->position.y + corners[j][0] * sn + corners[j][1] * c);
-      o->footprint[k] = p;
-      pl_box2_add (&b2, p);
-    }
-  o->box.min = pl_vec3 (b2.min.x, b2.min.y, o->position.z);
-  o->box.max = pl_vec3 (b2.max.x, b2.max.y, o->position.z + t->height * fabs (o->scale.z));
-  o->center = pl_vec2 (o->position.x, o->position.y);
-  o->radius = hypot (hx, hy);
-}
-
-void
-pl_scene_finish_indexed (PlScene *s)
-{
-  /* The cell and portal part is pl_scene_finish()'s own, run with the
-   * objects hidden from it. */
-  guint n_objects = s->objects.n;
-  s->objects.n = 0;
-  pl_scene_finish (s);
-  s->objects.n = n_objects;
-
-  g_autoptr (PlCellIndex) idx = pl_cell_index_new (s);
-  guint n_types = pl_catalog_n_types (s->catalog);
-  /* Count first so every cell's object list is allocated once. */
-  guint *counts = g_new0 (guint, MAX (s->cells.n, 1u));
-  for (guint i = 0; i < n_objects; i++)
-    {
-      PlObject *o = &s->objects.v[i];
-      if (o->type >= n_types)
-        continue;
-      o->cells.n = 0;
-      object_bounds (s, o);
-      PlBox2 fb = { { o->box.min.x, o->box.min.y }, { o->box.max.x, o->box.max.y } };
-      const guint *cand;
-      guint nc = pl_cell_index_query (idx, o->storey, &fb, &cand);
-      for (guint k = 0; k < nc; k++)
-        {
-          const PlCell *c = &s->cells.v[cand[k]];
-          if (pl_convex_overlap (c->polygon.v, c->polygon.n, o->footprint, 4))
-            {
-              PL_ARRAY_APPEND (o->cells, cand[k]);
-              counts[cand[k]]++;
-            }
-        }
-    }
-  for (guint c = 0; c < s->cells.n; c++)
-    {
-      PlCell *cell = &s->cells.v[c];
-      cell->objects.v = pl_array_reserve (cell->objects.v, &cell->objects.cap, counts[c], sizeof (guint));
-    }
-  for (guint i = 0; i < n_objects; i++)
-    {
-      const PlObject *o = &s->objects.v[i];
-      for (guint k = 0; k < o->cells.n; k++)
-        {
-          PlCell *cell = &s->cells.v[o->cells.v[k]];
-          cell->objects.v[cell->objects.n++] = i;
-        }
-    }
-  g_free (counts);
 }

@@ -2,10 +2,9 @@
 /* pl-scene-index.h: a uniform grid over the cells of a scene, for finding the
  * cells near a box or point without scanning every cell.
  *
- * pl_scene_finish() scans every cell per object, which is quadratic in the
- * scene's size; pl_scene_finish_indexed() derives exactly the same fields in
- * expected linear time, for scenes of thousands of cells and a million
- * objects (the grid generator). */
+ * pl_scene_finish() uses it to find each object's cells in expected constant
+ * time, so finishing a scene of thousands of cells and a million objects is
+ * linear in its size. */
 #pragma once
 
 #include "pl-scene.h"
@@ -25,10 +24,5 @@ G_DEFINE_AUTOPTR_CLEANUP_FUNC (PlCellIndex, pl_cell_index_free)
  * and each once. Returns the count; *cells points into the index's scratch
  * space and stays valid until the next query (one thread at a time). */
 guint        pl_cell_index_query (PlCellIndex *index, guint storey, const PlBox2 *box, const guint **cells);
-
-/* Same result as pl_scene_finish(): cell bounds, portal lists, floor and
- * ceiling flags, object bounds and cell membership (ascending in both
- * directions), but objects find their cells through a PlCellIndex. */
-void         pl_scene_finish_indexed (PlScene *s);
 
 G_END_DECLS

@@ -8,6 +8,7 @@
 #include "pl-scene.h"
 #include "pl-catalog.h"
 #include "pl-geom.h"
+#include "pl-scene-index.h"
 
 G_DEFINE_QUARK (pl-scene-error-quark, pl_scene_error)
 
@@ -263,6 +264,52 @@ cell_compute_bounds (PlCell *c)
     pl_box2_add (&c->bounds, c->polygon.v[k]);
 }
 
+/* Bounds and membership of every object, finding candidate cells through a
+ * uniform grid (linear in the scene's size). Cell lists come out ascending
+ * because objects are visited in order; each list is allocated once. */
+static void
+finish_objects (PlScene *s)
+{
+  g_autoptr (PlCellIndex) idx = pl_cell_index_new (s);
+  guint n_types = pl_catalog_n_types (s->catalog);
+  guint *counts = g_new0 (guint, MAX (s->cells.n, 1u));
+  for (guint i = 0; i < s->objects.n; i++)
+    {
+      PlObject *o = &s->objects.v[i];
+      o->cells.n = 0;
+      if (o->type >= n_types)
+        continue;
+      object_compute_bounds (s, o);
+      PlBox2 fb = { { o->box.min.x, o->box.min.y }, { o->box.max.x, o->box.max.y } };
+      const guint *cand;
+      guint nc = pl_cell_index_query (idx, o->storey, &fb, &cand);
+      for (guint k = 0; k < nc; k++)
+        {
+          const PlCell *c = &s->cells.v[cand[k]];
+          if (pl_convex_overlap (c->polygon.v, c->polygon.n, o->footprint, 4))
+            {
+              PL_ARRAY_APPEND (o->cells, cand[k]);
+              counts[cand[k]]++;
+            }
+        }
+    }
+  for (guint c = 0; c < s->cells.n; c++)
+    {
+      PlCell *cell = &s->cells.v[c];
+      cell->objects.v = pl_array_reserve (cell->objects.v, &cell->objects.cap, counts[c], sizeof (guint));
+    }
+  for (guint i = 0; i < s->objects.n; i++)
+    {
+      const PlObject *o = &s->objects.v[i];
+      for (guint k = 0; k < o->cells.n; k++)
+        {
+          PlCell *cell = &s->cells.v[o->cells.v[k]];
+          cell->objects.v[cell->objects.n++] = i;
+        }
+    }
+  g_free (counts);
+}
+
 void
 pl_scene_finish (PlScene *s)
 {
@@ -286,16 +333,7 @@ pl_scene_finish (PlScene *s)
           s->cells.v[po->cell[1]].has_floor = FALSE;
         }
     }
-  for (guint i = 0; i < s->objects.n; i++)
-    {
-      PlObject *o = &s->objects.v[i];
-      if (o->type >= pl_catalog_n_types (s->catalog))
-        continue;
-      object_compute_bounds (s, o);
-      object_compute_membership (s, i);
-      for (guint k = 0; k < o->cells.n; k++)
-        PL_ARRAY_APPEND (s->cells.v[o->cells.v[k]].objects, i);
-    }
+  finish_objects (s);
 }
 
 void

@@ -15,6 +15,8 @@
 /* Rays give up after this many cells (a ray through a long enfilade of open
  * boundaries needs a few dozen at most). */
 #define MAX_CELLS 512
+/* Metres above the eye that the walker's head needs. */
+#define HEAD_ROOM 0.15
 
 static gboolean
 walk_passable (const PlScene *scene, const PlPortal *p)
@@ -97,9 +99,10 @@ ground_candidates (const PlScene *scene, guint cell, PlVec2 q, GroundVisit visit
     }
 }
 
-typedef struct { double from, best; gboolean found; gboolean any; } GroundPick;
+typedef struct { double from, best; gboolean found; gboolean blocked; } GroundPick;
 
-/* Within a step of `from`: the highest. */
+/* Within a step of `from`: the highest. A surface higher than a step but
+ * lower than the walker's head is in its way (the side of a flight). */
 static void
 visit_step (double z, gpointer data)
 {
@@ -109,6 +112,8 @@ visit_step (double z, gpointer data)
       g->best = z;
       g->found = TRUE;
     }
+  else if (z > g->from + PL_WALK_STEP && z < g->from + PL_WALK_EYE_HEIGHT + HEAD_ROOM)
+    g->blocked = TRUE;
 }
 
 /* Any distance: the nearest to `from`. */
@@ -123,11 +128,29 @@ visit_nearest (double z, gpointer data)
     }
 }
 
+/* Points of the body's footprint searched for ground when nothing is under
+ * its centre: a walker can stand on the edge of a step or bridge a gap
+ * narrower than its radius (the strip between a flight's head and a wall). */
+#define FOOT_SAMPLES 8
+
 gboolean
 pl_walk_ground (const PlScene *scene, guint cell, PlVec2 q, double from_z, double *z)
 {
   GroundPick g = { from_z, 0, FALSE, FALSE };
   ground_candidates (scene, cell, q, visit_step, &g);
+  if (g.blocked)
+    return FALSE;
+  guint storey = scene->cells.v[cell].storey;
+  gboolean centre = g.found;
+  for (guint k = 0; k < FOOT_SAMPLES && !centre; k++)
+    {
+      double a = 2 * G_PI * k / FOOT_SAMPLES;
+      PlVec2 p = pl_vec2 (q.x + PL_WALK_RADIUS * cos (a), q.y + PL_WALK_RADIUS * sin (a));
+      guint cells[4];
+      guint n = pl_scene_locate (scene, storey, p, cells, G_N_ELEMENTS (cells));
+      for (guint i = 0; i < n; i++)
+        ground_candidates (scene, cells[i], p, visit_step, &g);
+    }
   if (g.found)
     *z = g.best;
   return g.found;
@@ -349,25 +372,42 @@ pl_walker_move (PlWalker *w, const PlScene *scene, PlVec2 d, double radius)
     return FALSE;
   /* Long moves go in steps no longer than the radius, so no wall is skipped. */
   guint steps = (guint) ceil (len / MAX (radius * 0.5, 0.05));
-  PlVec2 step = pl_vec2_scale (d, 1.0 / steps);
+  const PlVec2 full = pl_vec2_scale (d, 1.0 / steps);
   gboolean moved = FALSE;
   for (guint i = 0; i < steps; i++)
     {
+      PlVec2 step = full;
       if (try_step (w, scene, step, radius))
         {
           moved = TRUE;
           continue;
         }
-      /* Slide: along the nearest blocking stretch, then along each axis. */
+      /* Up to the obstacle: the longest part of the step that is free. */
+      double lo = 0, hi = 1;
+      for (int k = 0; k < 10; k++)
+        {
+          PlWalker probe = *w;
+          double mid = (lo + hi) / 2;
+          if (try_step (&probe, scene, pl_vec2_scale (step, mid), radius))
+            lo = mid;
+          else
+            hi = mid;
+        }
+      if (lo > 0 && try_step (w, scene, pl_vec2_scale (step, lo), radius))
+        moved = TRUE;
+      step = pl_vec2_scale (step, 1 - lo);
+      /* Then slide: along the nearest blocking stretch, or along an axis. */
       Nearest n = { pl_vec2_add (w->pos, step), G_MAXDOUBLE, { 0, 0 } };
       blocking_segments (scene, w->cell, visit_nearest_segment, &n);
       double dl2 = pl_vec2_dot (n.dir, n.dir);
       PlVec2 along = dl2 > 0 ? pl_vec2_scale (n.dir, pl_vec2_dot (step, n.dir) / dl2) : pl_vec2 (0, 0);
-      if (try_step (w, scene, along, radius) || try_step (w, scene, pl_vec2 (step.x, 0), radius) ||
-          try_step (w, scene, pl_vec2 (0, step.y), radius))
-        moved = TRUE;
-      else
+      const PlVec2 slides[3] = { along, { step.x, 0 }, { 0, step.y } };
+      gboolean slid = FALSE;
+      for (guint k = 0; k < 3 && !slid; k++)
+        slid = pl_vec2_dot (slides[k], slides[k]) > 1e-24 && try_step (w, scene, slides[k], radius);
+      if (!slid)
         break;
+      moved = TRUE;
     }
   return moved;
 }

@@ -10,7 +10,8 @@
  *
  * The ground under the walker is the floor of its cell, or a staircase (a
  * catalog piece named "staircase", walked as a ramp from its foot to its
- * head) when the walker stands over one. The walker steps up or down at most
+ * head) when the walker stands over one; with nothing under its centre, what
+ * lies under the rim of its body. The walker steps up or down at most
  * PL_WALK_STEP at a time, so a staircase is climbed from its foot, not from
  * its side. Past half the rise of a stair portal the walker passes into the
  * cell on the other storey: the view's storey follows the stairs.

@@ -95,8 +95,10 @@ gboolean pl_wedge_meets_circle     (const PlWedge *w, PlVec2 c, double radius);
  * rays pass through the closed segment ab, as seen from w->apex. When the apex
  * lies on the line through a and b (on the portal itself, at an endpoint, or
  * seeing it edge-on) the span is not a proper wedge: `out` is `w` unchanged,
- * provided the segment meets `w`. Returns FALSE when the segment does not
- * meet `w` (out untouched). `out` may alias `w`. Exact. */
+ * provided the segment meets `w`. A zero-width portal (a == b, away from the
+ * apex) lets one ray through: `out` is then a `ray` wedge. The result may be a
+ * `ray` wedge when the portal only touches a bound. Returns FALSE when the
+ * segment does not meet `w` (out untouched). `out` may alias `w`. Exact. */
 gboolean pl_wedge_narrow_segment   (const PlWedge *w, PlVec2 a, PlVec2 b, PlWedge *out);
 
 /* Narrowing to the angular span of the convex CCW polygon p[0..n) (stair

@@ -27,7 +27,9 @@ core_tests += ['pvs', 'reference', 'conservative']
 fuzz_cull = executable('fuzz-cull', 'fuzz/fuzz-cull.c', dependencies: [portolan_dep])
 test('fuzz-cull', fuzz_cull, env: test_env, suite: 'fuzz', timeout: 300)
 # editing tests: commands and undo, placement, cutting openings
-core_tests += ['command', 'placement', 'edit-opening']
+core_tests += ['command', 'placement', 'edit-opening', 'walk']
+# statistics log tests
+core_tests += ['stats-log']
 
 foreach t : core_tests
   exe = executable('test-' + t, 'test-' + t + '.c',
@@ -36,6 +38,13 @@ foreach t : core_tests
   test(t, exe, env: test_env, protocol: 'tap', args: ['--tap'], suite: 'core',
        timeout: 300)
 endforeach
+# draw tests: the plan painter and the charts (cairo, no display)
+if is_variable('portolan_draw_dep')
+  foreach t : ['plan-painter', 'chart']
+    exe = executable('test-' + t, 'test-' + t + '.c', dependencies: [portolan_draw_dep])
+    test(t, exe, env: test_env, protocol: 'tap', args: ['--tap'], suite: 'draw', timeout: 300)
+  endforeach
+endif
 # render tests
 render_tests = ['render', 'id-pass', 'pixel-tour']
 if is_variable('portolan_render_dep')
@@ -59,6 +68,15 @@ if is_variable('portolan_ui_dep')
   ui_env.set('GTK_A11Y', 'none')
   ui_env.set('GDK_BACKEND', 'x11')
   ui_env.set('NO_AT_BRIDGE', '1')
-  test('ui', executable('test-ui', 'test-ui.c', dependencies: [portolan_ui_dep]),
+  # Real pointer input through the X server when libXtst is there.
+  xtst_dep = dependency('xtst', required: false)
+  x11_dep = dependency('x11', required: false)
+  ui_test_deps = [portolan_ui_dep]
+  ui_test_args = []
+  if xtst_dep.found() and x11_dep.found()
+    ui_test_deps += [xtst_dep, x11_dep]
+    ui_test_args += ['-DPL_HAVE_XTEST=1']
+  endif
+  test('ui', executable('test-ui', 'test-ui.c', dependencies: ui_test_deps, c_args: ui_test_args),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif

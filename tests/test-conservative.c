@@ -160,7 +160,7 @@ static void
 test_grids (void)
 {
   static const struct { guint cells; guint views; guint64 seed; } grids[] = {
-    { 60, 2000, 1 }, { 200, 2000, 2 }, { 600, 1000, 3 },
+    { 60, 4000, 1 }, { 200, 4000, 2 }, { 600, 2000, 3 },
   };
   Tally t = { 0 };
   for (guint k = 0; k < G_N_ELEMENTS (grids); k++)

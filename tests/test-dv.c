@@ -480,8 +480,15 @@ test_polygon_level (void)
     }
   g_assert_cmpuint (desk_listed, >, 0);
   g_assert_cmpuint (desk_listed, <, m->object_tris[3].count);
-  /* The plant in line with the door is wholly inside: drawn whole. */
-  g_assert_true (pl_bitset_get (&poly.objects, 0));
+  /* The plant in line with the door is wholly inside: no wedge test, but its
+   * back faces are culled, so its front triangles are listed one by one. */
+  g_assert_false (pl_bitset_get (&poly.objects, 0));
+  guint plant_listed = 0;
+  for (guint i = 0; i < poly.polygons.n; i++)
+    if (m->owners[poly.polygons.v[i]].kind == PL_OWNER_OBJECT && m->owners[poly.polygons.v[i]].index == 0)
+      plant_listed++;
+  g_assert_cmpuint (plant_listed, >, m->object_tris[0].count / 4);
+  g_assert_cmpuint (plant_listed, <, m->object_tris[0].count);
   /* Culling happened (wedge and back faces) and the counts add up. */
   g_assert_cmpuint (poly.stats.polygons_accepted, <, poly.stats.polygons_tested);
   g_assert_cmpuint (poly.stats.polygons_accepted, ==, poly.polygons.n);

@@ -9,10 +9,10 @@
 
 #include "pl-catalog.h"
 #include "pl-generate.h"
+#include "pl-scene-index.h"
 #include "pl-generate-private.h"
 #include "pl-geom.h"
 #include "pl-model.h"
-#include "pl-scene-index.h"
 #include "pl-scene-io.h"
 
 #define PAPER_TRIANGLES 104102
@@ -590,8 +590,12 @@ test_index_matches_finish (void)
           const PlCell *c = &plain->cells.v[plain->objects.v[i].cells.v[0]];
           plain->objects.v[i].position.x = fast->objects.v[i].position.x = c->bounds.max.x;
         }
+      /* finish() finds cells through the grid index; update_object() scans
+       * every cell of the storey: both must agree exactly. */
+      pl_scene_finish (fast);
       pl_scene_finish (plain);
-      pl_scene_finish_indexed (fast);
+      for (guint i = 0; i < plain->objects.n; i++)
+        pl_scene_update_object (plain, i);
       assert_same_derived (plain, fast);
     }
 }

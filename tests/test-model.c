@@ -117,7 +117,11 @@ assert_cells_contain_their_polygons (const PlScene *s, const PlModel *m)
       PlRange r = m->cell_tris[c];
       g_assert_cmpuint (r.first, ==, next);
       next = r.first + r.count;
-      double zf = pl_scene_floor_z (s, cell->storey), zc = pl_scene_ceiling_z (s, cell->storey);
+      /* The block's top is the ceiling, or the next floor for a stairwell open above. */
+      double zf = pl_scene_floor_z (s, cell->storey), zc = m->cell_blocks[c].max.z;
+      g_assert_cmpfloat (zc, ==, cell->has_ceiling ? pl_scene_ceiling_z (s, cell->storey)
+                                                   : MAX (pl_scene_ceiling_z (s, cell->storey),
+                                                          cell->storey + 1 < s->storeys.n ? pl_scene_floor_z (s, cell->storey + 1) : 0));
       for (guint t = r.first; t < r.first + r.count; t++)
         {
           g_assert_cmpuint (m->owners[t].kind, ==, PL_OWNER_CELL);
@@ -386,16 +390,18 @@ test_door_leaf_poses (void)
       g_autoptr (PlModel) m = pl_model_build (s);
       PlBox3 b;
 
-      /* Closed: inside the wall's thickness, filling the opening. */
+      /* Closed: inside the wall's thickness, covering the whole opening and
+       * overlapping its jambs and lintel, so no slit is left to see through. */
       slab_bounds (m, door, &b);
       g_assert_cmpfloat (b.min.x, >=, 4 - WALL_T / 2);
       g_assert_cmpfloat (b.max.x, <=, 4 + WALL_T / 2);
-      g_assert_cmpfloat (b.min.y, >=, 1.5);
-      g_assert_cmpfloat (b.max.y, <=, 2.4);
-      g_assert_cmpfloat (b.max.y - b.min.y, >, 0.88);
-      g_assert_cmpfloat (b.min.z, >=, 0);
-      g_assert_cmpfloat (b.max.z, <=, 2.1);
-      g_assert_cmpfloat (b.max.z, >, 2.05);
+      g_assert_cmpfloat (b.min.y, <, 1.5);
+      g_assert_cmpfloat (b.min.y, >, 1.5 - 0.05);
+      g_assert_cmpfloat (b.max.y, >, 2.4);
+      g_assert_cmpfloat (b.max.y, <, 2.4 + 0.05);
+      g_assert_cmpfloat (b.min.z, ==, 0);
+      g_assert_cmpfloat (b.max.z, >, 2.1);
+      g_assert_cmpfloat (b.max.z, <, 2.1 + 0.05);
 
       /* Open: swung 90° about the hinge to the swing side. The wall runs
        * +y, so its left (swing +1) is -x. */

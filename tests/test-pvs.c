@@ -9,6 +9,7 @@
 #include "pl-pvs-private.h"
 #include "pl-geom.h"
 #include "rooms-sample.h"
+#include "scene-sample.h"
 
 typedef struct {
   const char *name;
@@ -176,6 +177,27 @@ test_progress_cancel (void)
   g_assert_error (error, G_IO_ERROR, G_IO_ERROR_CANCELLED);
 }
 
+static void
+test_stair (void)
+{
+  /* scene-sample.h: the stairwell (cell 3) is closed off from the corridor
+   * by a door, and joined to the landing (cell 4) upstairs, whose door opens
+   * on the lab (cell 5). */
+  g_autoptr (PlScene) s = sample_scene_new (NULL);
+  g_autoptr (PlPvs) pvs = compute (s);
+  const PlBitset *c3 = pl_pvs_cells (pvs, 3);
+  g_assert_true (pl_bitset_get (c3, 4));
+  g_assert_true (pl_bitset_get (c3, 5));
+  g_assert_false (pl_bitset_get (c3, 1));
+  /* ... and back down from the lab. */
+  g_assert_true (pl_bitset_get (pl_pvs_cells (pvs, 5), 3));
+  /* The office sees the corridor and the hall, not the stairwell behind the closed door. */
+  const PlBitset *c0 = pl_pvs_cells (pvs, 0);
+  g_assert_true (pl_bitset_get (c0, 1));
+  g_assert_false (pl_bitset_get (c0, 3));
+  g_assert_false (pl_bitset_get (c0, 5));
+}
+
 int
 main (int argc, char **argv)
 {
@@ -187,5 +209,6 @@ main (int argc, char **argv)
   g_test_add_func ("/pvs/corridor/offset", test_corridor_offset);
   g_test_add_func ("/pvs/closed-door", test_closed_door);
   g_test_add_func ("/pvs/progress-cancel", test_progress_cancel);
+  g_test_add_func ("/pvs/stair", test_stair);
   return g_test_run ();
 }

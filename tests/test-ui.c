@@ -11,6 +11,10 @@
 #include <string.h>
 #include <glib/gstdio.h>
 #include <gtk/gtk.h>
+#ifdef PL_HAVE_XTEST
+#include <gdk/x11/gdkx.h>
+#include <X11/extensions/XTest.h>
+#endif
 
 #include "pl-application.h"
 #include "pl-window.h"
@@ -35,6 +39,24 @@ scene_bytes (void)
 {
   gsize len;
   return pl_scene_to_data (scene (), &len);
+}
+
+/* Scene texts are long: on a mismatch show where they part, not all of them. */
+#define assert_same_text(a, b) assert_text_cmp ((a), (b), TRUE, #a " == " #b)
+#define assert_other_text(a, b) assert_text_cmp ((a), (b), FALSE, #a " != " #b)
+
+static void
+assert_text_cmp (const char *a, const char *b, gboolean same, const char *what)
+{
+  gboolean equal = g_strcmp0 (a, b) == 0;
+  if (equal == same)
+    return;
+  gsize i = 0;
+  while (a && b && a[i] && a[i] == b[i])
+    i++;
+  gsize from = i > 60 ? i - 60 : 0;
+  g_error ("%s failed at byte %" G_GSIZE_FORMAT ": …%.120s… vs …%.120s…", what, i,
+           a ? a + from : "(null)", b ? b + from : "(null)");
 }
 
 /* Runs the main loop until cond() holds; fails the test after `seconds`. */
@@ -125,7 +147,7 @@ test_startup (void)
 {
   iterate_until (window_ready, NULL, 60, "the department to load and render");
   g_assert_cmpuint (scene ()->cells.n, ==, 47);
-  g_assert_cmpstr (pl_document_get_title (doc ()), ==, "department.json");
+  assert_same_text (pl_document_get_title (doc ()), "department.json");
   g_assert_false (pl_document_get_dirty (doc ()));
   next_frame ();
   double f = drawn_fraction ();
@@ -241,21 +263,87 @@ test_move_object (void)
   g_assert_cmpint (pl_document_get_selected (doc ()), ==, object);
 }
 
+/* The ray through the middle of the view meets the door the camera faces. */
+static void
+test_pick_door (void)
+{
+  guint door = face_a_door ();
+  next_frame ();
+  PlVec3 eye, dir;
+  PlRayHit hit;
+  pl_gl_view_ray (view (), gtk_widget_get_width (GTK_WIDGET (view ())) / 2.0,
+                  gtk_widget_get_height (GTK_WIDGET (view ())) / 2.0, &eye, &dir);
+  pl_walk_trace (scene (), camera_cell (), eye, dir, &hit);
+  g_assert_cmpint (hit.kind, ==, PL_RAY_DOOR);
+  g_assert_cmpint (hit.opening, ==, (gint) door);
+}
+
+#ifdef PL_HAVE_XTEST
+static gboolean
+door_is (gpointer data)
+{
+  const gboolean *want = data;
+  return scene ()->openings.v[want[1]].open == want[0];
+}
+
+/* A real double click on the door in the middle of the view, through the X
+ * server, reaches the gesture and toggles the door; undo puts it back. */
+static void
+test_double_click_door (void)
+{
+  GdkDisplay *display = gtk_widget_get_display (GTK_WIDGET (window));
+  if (!GDK_IS_X11_DISPLAY (display))
+    {
+      g_test_skip ("not an X11 display");
+      return;
+    }
+  guint door = face_a_door ();
+  next_frame ();
+  gboolean was_open = scene ()->openings.v[door].open;
+  /* Root coordinates of the view's middle: the window sits at the origin (no
+   * window manager), its content offset by the surface's shadow. */
+  double sx, sy;
+  gtk_native_get_surface_transform (GTK_NATIVE (window), &sx, &sy);
+  graphene_point_t p;
+  g_assert_true (gtk_widget_compute_point (GTK_WIDGET (view ()), GTK_WIDGET (window),
+                                           &GRAPHENE_POINT_INIT (gtk_widget_get_width (GTK_WIDGET (view ())) / 2.0f,
+                                                                 gtk_widget_get_height (GTK_WIDGET (view ())) / 2.0f),
+                                           &p));
+  Display *x = gdk_x11_display_get_xdisplay (display);
+  Window child;
+  int rx, ry;
+  XTranslateCoordinates (x, gdk_x11_surface_get_xid (gtk_native_get_surface (GTK_NATIVE (window))),
+                         DefaultRootWindow (x), (int) (p.x + sx), (int) (p.y + sy), &rx, &ry, &child);
+  XTestFakeMotionEvent (x, -1, rx, ry, CurrentTime);
+  for (int i = 0; i < 2; i++)
+    {
+      XTestFakeButtonEvent (x, 1, True, CurrentTime);
+      XTestFakeButtonEvent (x, 1, False, CurrentTime);
+    }
+  XFlush (x);
+  gboolean want[2] = { !was_open, (gboolean) door };
+  iterate_until (door_is, want, 10, "the double click to toggle the door");
+  activate ("win.undo", NULL);
+  g_assert_cmpint (scene ()->openings.v[door].open, ==, was_open);
+}
+#endif
+
 /* Undo takes the scene back to the loaded bytes exactly; redo forward again. */
 static void
 test_undo_exact (void)
 {
   g_autofree char *edited = scene_bytes ();
-  g_assert_cmpstr (edited, !=, initial_bytes);
-  while (pl_document_can_undo (doc ()))
+  assert_other_text (edited, initial_bytes);
+  guint steps = 0;
+  for (; pl_document_can_undo (doc ()); steps++)
     activate ("win.undo", NULL);
   g_autofree char *undone = scene_bytes ();
-  g_assert_cmpstr (undone, ==, initial_bytes);
+  assert_same_text (undone, initial_bytes);
   g_assert_false (pl_document_get_dirty (doc ()));
-  while (pl_document_can_redo (doc ()))
+  for (guint i = 0; i < steps; i++)
     activate ("win.redo", NULL);
   g_autofree char *redone = scene_bytes ();
-  g_assert_cmpstr (redone, ==, edited);
+  assert_same_text (redone, edited);
   next_frame ();
   while (pl_document_can_undo (doc ()))
     activate ("win.undo", NULL);
@@ -276,17 +364,17 @@ test_save_open (void)
   g_autofree char *path = g_build_filename (tmp_dir, "saved.json", NULL);
   activate ("win.save-file", g_variant_new_string (path));
   g_assert_false (pl_document_get_dirty (doc ()));
-  g_assert_cmpstr (pl_document_get_title (doc ()), ==, "saved.json");
+  assert_same_text (pl_document_get_title (doc ()), "saved.json");
   g_autofree char *on_disk = NULL;
   g_assert_true (g_file_get_contents (path, &on_disk, NULL, NULL));
-  g_assert_cmpstr (on_disk, ==, bytes);
+  assert_same_text (on_disk, bytes);
 
   PlScene *old = scene ();
   activate ("win.open-file", g_variant_new_string (path));
   iterate_until (title_is, "saved.json", 10, "the saved file to open");
   g_assert_true (scene () != old);
   g_autofree char *reopened = scene_bytes ();
-  g_assert_cmpstr (reopened, ==, bytes);
+  assert_same_text (reopened, bytes);
   g_assert_false (pl_document_can_undo (doc ()));
   next_frame ();
   g_assert_cmpfloat (drawn_fraction (), >, 0.2);
@@ -305,7 +393,7 @@ test_load_error (void)
   activate ("win.open-file", g_variant_new_string (path));
   g_assert_true (scene () == before);
   g_autofree char *after = scene_bytes ();
-  g_assert_cmpstr (after, ==, bytes);
+  assert_same_text (after, bytes);
   const char *msg = pl_window_get_last_error (window);
   g_assert_nonnull (msg);
   g_test_message ("load error shown: %s", msg);
@@ -345,7 +433,7 @@ test_cut_opening (void)
   next_frame ();
   activate ("win.undo", NULL);
   g_autofree char *after = scene_bytes ();
-  g_assert_cmpstr (after, ==, before);
+  assert_same_text (after, before);
   next_frame ();
 }
 
@@ -366,7 +454,7 @@ test_add_delete (void)
   while (pl_document_can_undo (doc ()))
     activate ("win.undo", NULL);
   g_autofree char *after = scene_bytes ();
-  g_assert_cmpstr (after, ==, before);
+  assert_same_text (after, before);
 }
 
 /* Walking: forward moves the eye; the walls stop it. */
@@ -384,6 +472,70 @@ test_walk (void)
   for (int i = 0; i < 100; i++)
     pl_gl_view_walk (view (), 0, 1.0);
   g_assert_cmpuint (camera_cell (), ==, cell);
+}
+
+static gboolean
+tour_advanced (gpointer data)
+{
+  const PlGlFrame *f = pl_gl_view_get_last_frame (view ());
+  return f != NULL && f->tour_frame > GPOINTER_TO_INT (data);
+}
+
+/* The tour plays from the frame clock, and once stopped nothing is drawn. */
+static void
+test_tour (void)
+{
+  g_assert_nonnull (pl_document_get_tour (doc ()));
+  activate ("win.play", NULL);
+  g_assert_true (pl_gl_view_get_playing (view ()));
+  iterate_until (tour_advanced, GINT_TO_POINTER (3), 20, "the tour to advance");
+  PlView v;
+  pl_gl_view_get_view (view (), &v);
+  activate ("win.play", NULL);
+  g_assert_false (pl_gl_view_get_playing (view ()));
+  next_frame ();
+  /* Idle: no frame is drawn while nothing changes. */
+  guint frames = pl_gl_view_get_frame_count (view ());
+  gint64 end = g_get_monotonic_time () + G_USEC_PER_SEC / 2;
+  while (g_get_monotonic_time () < end)
+    {
+      g_main_context_iteration (NULL, FALSE);
+      g_usleep (2000);
+    }
+  g_assert_cmpuint (pl_gl_view_get_frame_count (view ()), ==, frames);
+  /* The viewer stays where the tour left it. */
+  PlView w;
+  pl_gl_view_get_view (view (), &w);
+  g_assert_cmpfloat (hypot (w.eye.x - v.eye.x, w.eye.y - v.eye.y), <, 1.0);
+}
+
+/* Unsaved changes are asked about before another scene replaces them. */
+static void
+test_unsaved_question (void)
+{
+  activate ("win.toggle-door", g_variant_new_uint32 (face_a_door ()));
+  g_assert_true (pl_document_get_dirty (doc ()));
+  PlScene *before = scene ();
+  g_autofree char *bytes = scene_bytes ();
+  g_autofree char *path = g_build_filename (tmp_dir, "saved.json", NULL);
+  activate ("win.open-file", g_variant_new_string (path));
+  g_assert_nonnull (pl_window_get_dialog (window));
+  g_assert_true (scene () == before);
+  pl_window_respond (window, "cancel");
+  g_assert_true (scene () == before);
+  g_assert_true (pl_document_get_dirty (doc ()));
+  /* Closing asks too; cancelling keeps the window. */
+  gtk_window_close (GTK_WINDOW (window));
+  g_assert_nonnull (pl_window_get_dialog (window));
+  pl_window_respond (window, "cancel");
+  g_assert_true (gtk_widget_get_visible (GTK_WIDGET (window)));
+  /* Discarding opens the other scene. */
+  activate ("win.open-file", g_variant_new_string (path));
+  pl_window_respond (window, "discard");
+  g_assert_true (scene () != before);
+  g_assert_false (pl_document_get_dirty (doc ()));
+  g_autofree char *after = scene_bytes ();
+  assert_other_text (after, bytes);
 }
 
 static gboolean
@@ -431,7 +583,7 @@ test_recovery (void)
   gint64 when;
   g_assert_true (pl_document_find_recovery (&data, &len, &original, &when));
   g_autofree char *bytes = scene_bytes ();
-  g_assert_cmpstr (data, ==, bytes);
+  assert_same_text (data, bytes);
   g_assert_nonnull (original);
   g_assert_cmpint (when, >, 0);
   g_autofree char *path = pl_document_recovery_path ();
@@ -443,7 +595,7 @@ test_recovery (void)
   g_assert_nonnull (pl_window_get_dialog (window));
   pl_window_respond (window, "recover");
   g_autofree char *recovered = scene_bytes ();
-  g_assert_cmpstr (recovered, ==, bytes);
+  assert_same_text (recovered, bytes);
   g_assert_true (pl_document_get_dirty (doc ()));
   pl_document_discard_recovery ();
   g_assert_false (pl_document_find_recovery (&data, &len, &original, &when));
@@ -521,12 +673,18 @@ main (int argc, char **argv)
   g_test_add_func ("/ui/startup", test_startup);
   g_test_add_func ("/ui/door-changes-dv", test_door_changes_dv);
   g_test_add_func ("/ui/move-object", test_move_object);
+  g_test_add_func ("/ui/pick-door", test_pick_door);
+#ifdef PL_HAVE_XTEST
+  g_test_add_func ("/ui/double-click-door", test_double_click_door);
+#endif
   g_test_add_func ("/ui/undo-exact", test_undo_exact);
   g_test_add_func ("/ui/cut-opening", test_cut_opening);
   g_test_add_func ("/ui/add-delete", test_add_delete);
   g_test_add_func ("/ui/walk", test_walk);
+  g_test_add_func ("/ui/tour", test_tour);
   g_test_add_func ("/ui/save-open", test_save_open);
   g_test_add_func ("/ui/load-error", test_load_error);
+  g_test_add_func ("/ui/unsaved-question", test_unsaved_question);
   g_test_add_func ("/ui/pvs", test_pvs);
   g_test_add_func ("/ui/recovery", test_recovery);
   g_test_add_func ("/ui/screenshot", test_screenshot);

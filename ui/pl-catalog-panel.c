@@ -100,7 +100,7 @@ make_row (const PlFurnitureType *t)
   gtk_widget_add_css_class (add, "flat");
   gtk_actionable_set_action_name (GTK_ACTIONABLE (add), "win.add-in-front");
   gtk_actionable_set_action_target_value (GTK_ACTIONABLE (add), g_variant_new_string (t->name));
-  g_autofree char *tip = g_strdup_printf (_("Put a %s down in front of you"), pl_catalog_panel_type_label (t));
+  g_autofree char *tip = g_strdup_printf (_("Add in front of you: %s"), pl_catalog_panel_type_label (t));
   gtk_widget_set_tooltip_text (add, tip);
   gtk_accessible_update_property (GTK_ACCESSIBLE (add), GTK_ACCESSIBLE_PROPERTY_LABEL, tip, -1);
   gtk_box_append (GTK_BOX (box), add);
@@ -275,6 +275,8 @@ pl_catalog_panel_init (PlCatalogPanel *self)
   GtkWidget *scrolled = gtk_scrolled_window_new ();
   gtk_scrolled_window_set_policy (GTK_SCROLLED_WINDOW (scrolled), GTK_POLICY_NEVER, GTK_POLICY_AUTOMATIC);
   gtk_widget_set_vexpand (scrolled, TRUE);
+  /* Room for several rows even when the side panel above is tall. */
+  gtk_scrolled_window_set_min_content_height (GTK_SCROLLED_WINDOW (scrolled), 220);
   gtk_scrolled_window_set_has_frame (GTK_SCROLLED_WINDOW (scrolled), TRUE);
   self->list = gtk_list_box_new ();
   gtk_list_box_set_selection_mode (GTK_LIST_BOX (self->list), GTK_SELECTION_NONE);

@@ -197,9 +197,10 @@ gboolean
 pl_gl_view_set_playing (PlGlView *self, gboolean playing)
 {
   const PlPath *tour = self->doc ? pl_document_get_tour (self->doc) : NULL;
-  playing = playing && tour != NULL && tour->keys.n > 0;
+  gboolean wanted = !!playing;
+  playing = wanted && tour != NULL && tour->keys.n > 0;
   if (playing == self->playing)
-    return playing || !self->playing;
+    return playing == wanted;
   self->playing = playing;
   if (playing)
     {
@@ -212,7 +213,7 @@ pl_gl_view_set_playing (PlGlView *self, gboolean playing)
     self->tour_frame = -1;
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_PLAYING]);
   camera_changed (self);
-  return TRUE;
+  return playing == wanted;
 }
 
 /* Shows the tour frame due at `now`; FALSE once past the end. */
@@ -316,6 +317,12 @@ on_key_pressed (GtkEventControllerKey *ctrl, guint keyval, guint keycode, GdkMod
   if (state & (GDK_CONTROL_MASK | GDK_ALT_MASK | GDK_SUPER_MASK))
     return FALSE;
   self->running = (state & GDK_SHIFT_MASK) != 0 || keyval == GDK_KEY_Shift_L || keyval == GDK_KEY_Shift_R;
+  /* Space would only "activate" this view (GtkWindow binds it so): here it plays the tour. */
+  if (keyval == GDK_KEY_space || keyval == GDK_KEY_KP_Space)
+    {
+      gtk_widget_activate_action (GTK_WIDGET (self), "win.play", NULL);
+      return TRUE;
+    }
   guint k = key_for (keyval);
   if (k == 0)
     return FALSE;

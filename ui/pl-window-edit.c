@@ -37,14 +37,13 @@ check_object (PlWindow *self, guint object)
   return FALSE;
 }
 
-/* The placement's refusal, in words. */
+/* The placement's refusal, in words: `outside` when the place is not in the
+ * building, `no_room` when something is in the way. */
 static void
-placement_failed (PlWindow *self, const GError *error, const char *what)
+placement_failed (PlWindow *self, const GError *error, const char *outside, const char *no_room)
 {
-  const char *why = g_error_matches (error, PL_PLACEMENT_ERROR, PL_PLACEMENT_ERROR_OUTSIDE)
-                    ? _("that place is outside the building") : _("there is no room for it there");
-  g_autofree char *msg = g_strdup_printf (_("Cannot %s: %s."), what, why);
-  _pl_window_show_message (self, msg);
+  gboolean out = g_error_matches (error, PL_PLACEMENT_ERROR, PL_PLACEMENT_ERROR_OUTSIDE);
+  _pl_window_show_message (self, out ? outside : no_room);
   g_debug ("%s", error->message);
 }
 
@@ -87,7 +86,8 @@ move_object_action (GtkWidget *widget, const char *name, GVariant *param)
   if (pl_placement_move (scene_of (self), object, pl_vec2 (x, y), &poses, &error))
     execute_poses (self, PL_COMMAND_MOVE, &poses);
   else
-    placement_failed (self, error, _("move it"));
+    placement_failed (self, error, _("Cannot move it there: that place is outside the building."),
+                      _("Cannot move it there: there is no room for it."));
   PL_ARRAY_CLEAR (poses);
 }
 
@@ -101,7 +101,8 @@ rotate (PlWindow *self, guint object, double delta)
   if (pl_placement_rotate (scene_of (self), object, delta, &poses, &error))
     execute_poses (self, PL_COMMAND_ROTATE, &poses);
   else
-    placement_failed (self, error, _("turn it"));
+    placement_failed (self, error, _("Cannot turn it: there is no room for it to turn."),
+                      _("Cannot turn it: there is no room for it to turn."));
   PL_ARRAY_CLEAR (poses);
 }
 
@@ -146,7 +147,8 @@ add_at (PlWindow *self, const char *type_name, PlVec2 where)
   g_autoptr (GError) error = NULL;
   if (!pl_placement_find_free (scene, &piece, &z, &error))
     {
-      placement_failed (self, error, _("add it"));
+      placement_failed (self, error, _("Cannot add it there: that place is outside the building."),
+                        _("Cannot add it there: there is no room for it."));
       return;
     }
   PlCommand *c = pl_command_new_add_object (scene, type, piece.storey, pl_vec3 (piece.center.x, piece.center.y, z),
@@ -232,16 +234,14 @@ cut_opening_action (GtkWidget *widget, const char *name, GVariant *param)
     {
       const char *why;
       if (g_error_matches (error, PL_EDIT_OPENING_ERROR, PL_EDIT_OPENING_ERROR_NO_WALL))
-        why = _("click on a wall");
+        why = _("Click on a wall to cut an opening into it.");
       else if (g_error_matches (error, PL_EDIT_OPENING_ERROR, PL_EDIT_OPENING_ERROR_TOO_LOW))
-        why = _("the wall is too low");
+        why = _("This wall is too low for the opening.");
       else if (g_error_matches (error, PL_EDIT_OPENING_ERROR, PL_EDIT_OPENING_ERROR_NO_ROOM))
-        why = _("there is no room left in that wall");
+        why = _("There is no room left in this wall for the opening.");
       else
-        why = _("that wall has no room on either side");
-      g_autofree char *msg = g_strdup_printf (spec.kind == PL_OPENING_DOOR ? _("Cannot cut a door: %s.")
-                                                                           : _("Cannot cut a window: %s."), why);
-      _pl_window_show_message (self, msg);
+        why = _("This wall has no room on either side to open onto.");
+      _pl_window_show_message (self, why);
       g_debug ("%s", error->message);
       return;
     }

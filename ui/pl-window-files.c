@@ -137,10 +137,12 @@ present_dialog (PlWindow *self, DialogSpec *spec)
 
   self->dialog = dialog;
   if (last != NULL)
-    gtk_window_set_default_widget (dialog, last);
+    {
+      /* The default answer has the focus, not the (selectable) text. */
+      gtk_window_set_default_widget (dialog, last);
+      gtk_window_set_focus (dialog, last);
+    }
   gtk_window_present (dialog);
-  if (last != NULL)
-    gtk_widget_grab_focus (last);
 }
 
 static void

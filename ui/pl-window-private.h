@@ -18,6 +18,8 @@ struct _PlWindow {
   GtkLabel       *subtitle_label;
   GtkDropDown    *method_dropdown;
   GtkWidget      *play_button;
+  GtkWidget      *undo_button;
+  GtkWidget      *redo_button;
   GtkPaned       *side_paned;
   GtkPaned       *main_paned;
   GtkBox         *plan_view_slot;

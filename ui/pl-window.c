@@ -8,6 +8,9 @@
 #include "pl-application.h"
 #include "pl-catalog.h"
 #include "pl-scene-io.h"
+#include "pl-plan-view.h"
+#include "pl-stats-panel.h"
+#include "pl-teaching-panel.h"
 
 G_DEFINE_FINAL_TYPE (PlWindow, pl_window, GTK_TYPE_APPLICATION_WINDOW)
 
@@ -100,6 +103,14 @@ update_undo (PlWindow *self)
   gboolean can_undo = pl_document_can_undo (self->doc), can_redo = pl_document_can_redo (self->doc);
   gtk_widget_action_set_enabled (w, "win.undo", can_undo);
   gtk_widget_action_set_enabled (w, "win.redo", can_redo);
+  /* The tooltips say what would be undone or redone. */
+  const PlCommand *u = pl_document_peek_undo (self->doc), *r = pl_document_peek_redo (self->doc);
+  g_autofree char *ul = u ? command_label (self, u, TRUE) : NULL;
+  g_autofree char *rl = r ? command_label (self, r, FALSE) : NULL;
+  g_autofree char *ut = ul ? g_strdup_printf (_("Undo %s (Ctrl+Z)"), ul) : g_strdup (_("Undo (Ctrl+Z)"));
+  g_autofree char *rt = rl ? g_strdup_printf (_("Redo %s (Shift+Ctrl+Z)"), rl) : g_strdup (_("Redo (Shift+Ctrl+Z)"));
+  gtk_widget_set_tooltip_text (self->undo_button, ut);
+  gtk_widget_set_tooltip_text (self->redo_button, rt);
   update_title (self);
 }
 
@@ -210,7 +221,8 @@ set_side_panel_visible (PlWindow *self, gboolean visible)
   if (visible == self->side_panel_visible)
     return;
   self->side_panel_visible = visible;
-  gtk_widget_set_visible (self->side_panel, visible);
+  /* The panel scrolls: hide its scroller with it. */
+  gtk_widget_set_visible (gtk_widget_get_ancestor (self->side_panel, GTK_TYPE_SCROLLED_WINDOW), visible);
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_SIDE_PANEL_VISIBLE]);
 }
 
@@ -440,6 +452,8 @@ pl_window_class_init (PlWindowClass *klass)
   gtk_widget_class_bind_template_child (widget_class, PlWindow, subtitle_label);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, method_dropdown);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, play_button);
+  gtk_widget_class_bind_template_child (widget_class, PlWindow, undo_button);
+  gtk_widget_class_bind_template_child (widget_class, PlWindow, redo_button);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, side_paned);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, main_paned);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, plan_view_slot);
@@ -516,6 +530,14 @@ pl_window_init (PlWindow *self)
   g_signal_connect_object (self->settings, "changed::autosave-interval", G_CALLBACK (on_settings_changed), self, 0);
   apply_render_settings (self);
   g_signal_connect (self, "map", G_CALLBACK (on_map), NULL);
+
+  /* The plan view, the statistics panel and teaching mode fill their slots
+   * (pl-plan-view.c, pl-stats-panel.c, pl-teaching-panel.c). */
+  PlPlanView *plan = pl_plan_view_attach (self);
+  pl_stats_panel_attach (self);
+  pl_teaching_panel_attach (self, plan);
+  /* The statistics panel shows the PVS (memory, time, state, Recompute). */
+  gtk_widget_set_visible (gtk_widget_get_parent (GTK_WIDGET (self->pvs_label)), FALSE);
 
   _pl_window_init_files (self);
   update_undo (self);

@@ -89,13 +89,15 @@ wall_rect (cairo_t *cr, const WallFrame *f, double u0, double u1, double v0, dou
   _pl_plan_polygon_path (cr, q, 4);
 }
 
+/* `reach`: how far (metres) what is drawn for the wall reaches out of its
+ * centre line beyond half its thickness (a door leaf swung open). */
 static gboolean
-wall_visible (const PlPlanPainter *p, const PlWall *w)
+wall_visible (const PlPlanPainter *p, const PlWall *w, double reach)
 {
   PlBox2 b = pl_box2_empty ();
   pl_box2_add (&b, w->a);
   pl_box2_add (&b, w->b);
-  double h = w->thickness / 2 + 2 * p->px;
+  double h = w->thickness / 2 + reach + 2 * p->px;
   b.min.x -= h; b.min.y -= h; b.max.x += h; b.max.y += h;
   return _pl_plan_in_clip (p, &b);
 }
@@ -111,7 +113,7 @@ _pl_plan_draw_walls (PlPlanPainter *p, cairo_t *cr, const PlPlanFrame *f)
     {
       const PlWall *wall = &s->walls.v[w];
       WallFrame fr;
-      if (wall->storey != f->storey || !wall_visible (p, wall) || !wall_frame (wall, &fr))
+      if (wall->storey != f->storey || !wall_visible (p, wall, 0) || !wall_frame (wall, &fr))
         continue;
       /* A wall drawn thinner than a pixel and a half disappears at low zoom. */
       double half = MAX (fr.half, 0.75 * p->px);
@@ -193,7 +195,7 @@ _pl_plan_draw_openings (PlPlanPainter *p, cairo_t *cr, const PlPlanFrame *f)
             continue;
           const PlWall *wall = &s->walls.v[op->wall];
           WallFrame fr;
-          if (wall->storey != f->storey || !wall_visible (p, wall) || !wall_frame (wall, &fr))
+          if (wall->storey != f->storey || !wall_visible (p, wall, op->width) || !wall_frame (wall, &fr))
             continue;
           double u0 = CLAMP (op->offset, 0, fr.len), u1 = CLAMP (op->offset + op->width, u0, fr.len);
           gboolean window = op->kind == PL_OPENING_WINDOW;

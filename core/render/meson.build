@@ -13,6 +13,7 @@ render_sources = files(
   'pl-egl.c',
   'pl-gl-program.c',
   'pl-illumination.c',
+  'pl-reflection.c',
   'pl-lighting-sw.c',
   'pl-renderer.c',
   'pl-renderer-draw.c',

@@ -26,22 +26,13 @@
  * one lamp's shade still gets the others' light. Only lamps that lit the
  * frame are subtracted (the hw path uploads at most 8).
  *
- * Floor reflection. A semi-reflective rough floor shows each lamp's mirror
- * image where the eye's ray to the mirrored lamp crosses the floor; the spot
- * moves with the eye, so it cannot be baked into the floor. Each frame up to
- * MAX_REFLECTIONS quads carry a radial highlight texture slightly above the
- * floor at those points, stretched along the view direction as grazing
- * highlights are, and are added to the image. */
+ * The floor reflection map is in pl-reflection.c. */
 
 #define SHADOW_SIZE      128
-#define REFLECT_SIZE     64
 #define THETA            (58.0 * G_PI / 180.0)   /* lamp cone half-angle */
 #define PENUMBRA         (14.0 * G_PI / 180.0)   /* half-width of the soft edge */
 #define SHADOW_STRENGTH  0.85                     /* share of a lamp's light its shade blocks */
 #define CEILING_BAND     0.8                      /* lamps this close under the ceiling are ceiling lights */
-#define MAX_REFLECTIONS  4
-#define REFLECTIVITY     0.45
-#define FLOOR_LIFT       0.01                     /* metres above the floor */
 
 typedef struct {
   float pos[3];
@@ -50,12 +41,6 @@ typedef struct {
 } DecalVertex;
 
 #define MAX_LIGHT_CELLS 4
-
-typedef struct {
-  float pos[3];
-  float uv[2];
-  float tint[3];
-} QuadVertex;
 
 struct _PlIllumination {
   const PlScene *scene;
@@ -72,9 +57,7 @@ struct _PlIllumination {
   PL_ARRAY (GLint)   firsts;
   PL_ARRAY (GLsizei) counts;
 
-  /* reflections */
-  GLuint reflect_prog, reflect_tex, quad_vao, quad_vbo;
-  GLint  u_reflect_vp, u_reflect_tex;
+  PlReflection *reflection;   /* floor reflection map, pl-reflection.c */
 };
 
 static double
@@ -84,8 +67,9 @@ smoothstep (double e0, double e1, double x)
   return t * t * (3 - 2 * t);
 }
 
-static GLuint
-make_texture (const guint8 *texels, guint size)
+/* An R8 texture, mipmapped, clamped: the illumination maps. */
+GLuint
+pl_illumination_texture_new (const guint8 *texels, guint size)
 {
   GLuint tex = 0;
   GLint prev_align = 4;
@@ -122,20 +106,6 @@ generate_shadow_map (guint8 *out)
           out[j * SHADOW_SIZE + i] = (guint8) lround (lit * 255);
         }
     }
-}
-
-/* A radial highlight that falls to exactly 0 at the quad's rim. */
-static void
-generate_reflection_map (guint8 *out)
-{
-  for (guint j = 0; j < REFLECT_SIZE; j++)
-    for (guint i = 0; i < REFLECT_SIZE; i++)
-      {
-        double x = (i + 0.5) / REFLECT_SIZE * 2 - 1, y = (j + 0.5) / REFLECT_SIZE * 2 - 1;
-        double r2 = x * x + y * y;
-        double h = r2 < 1 ? (1 - r2) * (1 - r2) * exp (-3 * r2) : 0;
-        out[j * REFLECT_SIZE + i] = (guint8) lround (h * 255);
-      }
 }
 
 static gboolean
@@ -304,38 +274,7 @@ init_shadows (PlIllumination *il, GError **error)
   il->u_shadow_tex = glGetUniformLocation (il->shadow_prog, "u_shadow");
   g_autofree guint8 *texels = g_malloc (SHADOW_SIZE * SHADOW_SIZE);
   generate_shadow_map (texels);
-  il->shadow_tex = make_texture (texels, SHADOW_SIZE);
-  return TRUE;
-}
-
-static gboolean
-init_reflections (PlIllumination *il, GError **error)
-{
-  il->reflect_prog = pl_gl_program_new ("reflect.vert.glsl", "reflect.frag.glsl", error);
-  if (il->reflect_prog == 0)
-    return FALSE;
-  il->u_reflect_vp = glGetUniformLocation (il->reflect_prog, "u_view_proj");
-  il->u_reflect_tex = glGetUniformLocation (il->reflect_prog, "u_reflection");
-  g_autofree guint8 *texels = g_malloc (REFLECT_SIZE * REFLECT_SIZE);
-  generate_reflection_map (texels);
-  il->reflect_tex = make_texture (texels, REFLECT_SIZE);
-
-  glGenVertexArrays (1, &il->quad_vao);
-  glBindVertexArray (il->quad_vao);
-  glGenBuffers (1, &il->quad_vbo);
-  glBindBuffer (GL_ARRAY_BUFFER, il->quad_vbo);
-  glBufferData (GL_ARRAY_BUFFER, MAX_REFLECTIONS * 6 * sizeof (QuadVertex), NULL, GL_STREAM_DRAW);
-  glEnableVertexAttribArray (PL_ATTR_POSITION);
-  glVertexAttribPointer (PL_ATTR_POSITION, 3, GL_FLOAT, GL_FALSE, sizeof (QuadVertex),
-                         (void *) G_STRUCT_OFFSET (QuadVertex, pos));
-  glEnableVertexAttribArray (PL_ATTR_TEXCOORD);
-  glVertexAttribPointer (PL_ATTR_TEXCOORD, 2, GL_FLOAT, GL_FALSE, sizeof (QuadVertex),
-                         (void *) G_STRUCT_OFFSET (QuadVertex, uv));
-  glEnableVertexAttribArray (PL_ATTR_COLOR);
-  glVertexAttribPointer (PL_ATTR_COLOR, 3, GL_FLOAT, GL_FALSE, sizeof (QuadVertex),
-                         (void *) G_STRUCT_OFFSET (QuadVertex, tint));
-  glBindVertexArray (0);
-  glBindBuffer (GL_ARRAY_BUFFER, 0);
+  il->shadow_tex = pl_illumination_texture_new (texels, SHADOW_SIZE);
   return TRUE;
 }
 
@@ -346,8 +285,14 @@ pl_illumination_new (const PlScene *scene, const PlModel *model, const PlRenderO
   il->scene = scene;
   il->model = model;
   il->range = opt->light_range;
-  if ((opt->shadow_maps && !init_shadows (il, error)) ||
-      (opt->floor_reflection && !init_reflections (il, error)))
+  if (opt->shadow_maps && !init_shadows (il, error))
+    {
+      pl_illumination_free (il);
+      return NULL;
+    }
+  if (opt->floor_reflection)
+    il->reflection = pl_reflection_new (scene, model, opt->light_range, error);
+  if (opt->floor_reflection && il->reflection == NULL)
     {
       pl_illumination_free (il);
       return NULL;
@@ -360,41 +305,21 @@ pl_illumination_free (PlIllumination *il)
 {
   if (il == NULL)
     return;
-  GLuint progs[2] = { il->shadow_prog, il->reflect_prog };
-  GLuint texs[2] = { il->shadow_tex, il->reflect_tex };
-  GLuint vaos[2] = { il->decal_vao, il->quad_vao };
-  GLuint bufs[2] = { il->decal_vbo, il->quad_vbo };
-  for (guint i = 0; i < 2; i++)
-    {
-      if (progs[i] != 0)
-        glDeleteProgram (progs[i]);
-      if (texs[i] != 0)
-        glDeleteTextures (1, &texs[i]);
-      if (vaos[i] != 0)
-        glDeleteVertexArrays (1, &vaos[i]);
-      if (bufs[i] != 0)
-        glDeleteBuffers (1, &bufs[i]);
-    }
+  if (il->shadow_prog != 0)
+    glDeleteProgram (il->shadow_prog);
+  if (il->shadow_tex != 0)
+    glDeleteTextures (1, &il->shadow_tex);
+  if (il->decal_vao != 0)
+    glDeleteVertexArrays (1, &il->decal_vao);
+  if (il->decal_vbo != 0)
+    glDeleteBuffers (1, &il->decal_vbo);
+  g_clear_pointer (&il->reflection, pl_reflection_free);
   g_free (il->light_decals);
   g_free (il->light_cells);
   g_free (il->light_n_cells);
   PL_ARRAY_CLEAR (il->firsts);
   PL_ARRAY_CLEAR (il->counts);
   g_free (il);
-}
-
-/* A cell counts as drawn when any of its architecture triangles is: a
- * polygon-level set lists them one by one instead of setting the cell. */
-static gboolean
-cell_drawn (const PlIllumination *il, const PlBitset *drawn, guint cell)
-{
-  if (drawn == NULL)
-    return TRUE;
-  PlRange r = il->model->cell_tris[cell];
-  for (guint t = r.first; t < r.first + r.count; t++)
-    if (pl_bitset_get (drawn, t))
-      return TRUE;
-  return FALSE;
 }
 
 /* The decals of the lamps that lit this frame (`lights`, or every lamp when
@@ -415,7 +340,7 @@ draw_shadows (PlIllumination *il, const float vp[16], const PlBitset *drawn, con
         continue;
       gboolean any = FALSE;
       for (guint c = 0; c < il->light_n_cells[li] && !any; c++)
-        any = cell_drawn (il, drawn, il->light_cells[li * MAX_LIGHT_CELLS + c]);
+        any = pl_model_cell_drawn (il->model, drawn, il->light_cells[li * MAX_LIGHT_CELLS + c]);
       if (!any)
         continue;
       PL_ARRAY_APPEND (il->firsts, (GLint) (3 * dr.first));
@@ -438,127 +363,6 @@ draw_shadows (PlIllumination *il, const float vp[16], const PlBitset *drawn, con
   stats->draw_calls++;
 }
 
-typedef struct { double dist; PlVec2 f; guint light; } Reflection;
-
-/* Where the eye sees lamp l mirrored in the floor: F on the floor between
- * the eye and the mirror image, in a drawn cell that also holds the lamp
- * (a lamp's image is seen in its own room's floor). */
-static gboolean
-reflection_of (const PlIllumination *il, const PlView *view, const PlBitset *drawn, guint li, Reflection *out)
-{
-  const PlScene *s = il->scene;
-  const PlLight *l = &s->lights.v[li];
-  if (l->storey != view->storey || l->storey >= s->storeys.n || l->intensity <= 0)
-    return FALSE;
-  double floor_z = pl_scene_floor_z (s, l->storey);
-  double he = view->eye.z - floor_z, hl = l->position.z - floor_z;
-  if (he <= 0.05 || hl <= 0.1)
-    return FALSE;
-  PlVec2 e = pl_vec2 (view->eye.x, view->eye.y), lp = pl_vec2 (l->position.x, l->position.y);
-  PlVec2 f = pl_vec2_lerp (e, lp, he / (he + hl));
-  PlVec2 el = pl_vec2_sub (lp, e);
-  double dist = sqrt (pl_vec2_dot (el, el) + (he + hl) * (he + hl));
-  if (dist >= il->range)
-    return FALSE;
-  guint cells[8];
-  guint nc = pl_scene_locate (s, l->storey, f, cells, G_N_ELEMENTS (cells));
-  for (guint k = 0; k < nc; k++)
-    {
-      const PlCell *c = &s->cells.v[cells[k]];
-      if (!c->has_floor || cells[k] >= il->model->n_cells || !cell_drawn (il, drawn, cells[k]))
-        continue;
-      if (pl_convex_contains (c->polygon.v, c->polygon.n, lp) >= 0)
-        {
-          out->dist = dist;
-          out->f = f;
-          out->light = li;
-          return TRUE;
-        }
-    }
-  return FALSE;
-}
-
-static guint
-build_quads (PlIllumination *il, const PlView *view, const PlBitset *drawn, QuadVertex *q)
-{
-  Reflection best[MAX_REFLECTIONS];
-  guint n = 0;
-  for (guint li = 0; li < il->scene->lights.n; li++)
-    {
-      Reflection r;
-      if (!reflection_of (il, view, drawn, li, &r))
-        continue;
-      if (n == MAX_REFLECTIONS && r.dist >= best[n - 1].dist)
-        continue;
-      guint k = n < MAX_REFLECTIONS ? n++ : n - 1;
-      while (k > 0 && best[k - 1].dist > r.dist)
-        {
-          best[k] = best[k - 1];
-          k--;
-        }
-      best[k] = r;
-    }
-  for (guint i = 0; i < n; i++)
-    {
-      const PlLight *l = &il->scene->lights.v[best[i].light];
-      double floor_z = pl_scene_floor_z (il->scene, l->storey);
-      double he = view->eye.z - floor_z, hl = l->position.z - floor_z;
-      PlVec2 e = pl_vec2 (view->eye.x, view->eye.y);
-      PlVec2 a = pl_vec2_sub (best[i].f, e);
-      double al = sqrt (pl_vec2_dot (a, a));
-      a = al > 1e-6 ? pl_vec2_scale (a, 1 / al) : pl_vec2 (cos (view->yaw), sin (view->yaw));
-      PlVec2 b = pl_vec2 (-a.y, a.x);
-      /* Grazing highlights stretch along the view: 1 / sin (elevation). */
-      double stretch = CLAMP (sqrt (al * al + he * he) / he, 1.0, 4.0);
-      double rb = 0.25 + 0.12 * hl, ra = rb * stretch;
-      /* The eye looks at the lamp's image, a bright source: no inverse-square
-       * dimming, only the range window so that far images fade out. */
-      double qd = best[i].dist / il->range, att = (1 - qd * qd) * (1 - qd * qd);
-      float tint[3];
-      for (int c = 0; c < 3; c++)
-        tint[c] = (float) (REFLECTIVITY * l->intensity * l->color[c] * att);
-      static const float corner[6][2] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, -1 }, { 1, 1 }, { -1, 1 } };
-      for (guint k = 0; k < 6; k++)
-        {
-          QuadVertex *v = &q[6 * i + k];
-          PlVec2 p = pl_vec2_add (best[i].f, pl_vec2_add (pl_vec2_scale (a, corner[k][0] * ra),
-                                                           pl_vec2_scale (b, corner[k][1] * rb)));
-          v->pos[0] = (float) p.x;
-          v->pos[1] = (float) p.y;
-          v->pos[2] = (float) (floor_z + FLOOR_LIFT);
-          v->uv[0] = (corner[k][0] + 1) * 0.5f;
-          v->uv[1] = (corner[k][1] + 1) * 0.5f;
-          memcpy (v->tint, tint, sizeof tint);
-        }
-    }
-  return n;
-}
-
-static void
-draw_reflections (PlIllumination *il, const PlView *view, const float vp[16], const PlBitset *drawn,
-                  PlRenderStats *stats)
-{
-  QuadVertex quads[MAX_REFLECTIONS * 6];
-  guint n = build_quads (il, view, drawn, quads);
-  if (n == 0)
-    return;
-  glBindBuffer (GL_ARRAY_BUFFER, il->quad_vbo);
-  glBufferSubData (GL_ARRAY_BUFFER, 0, (GLsizeiptr) (n * 6 * sizeof (QuadVertex)), quads);
-  glBindBuffer (GL_ARRAY_BUFFER, 0);
-  glUseProgram (il->reflect_prog);
-  glUniformMatrix4fv (il->u_reflect_vp, 1, GL_FALSE, vp);
-  glUniform1i (il->u_reflect_tex, 0);
-  glActiveTexture (GL_TEXTURE0);
-  glBindTexture (GL_TEXTURE_2D, il->reflect_tex);
-  glBlendFunc (GL_ONE, GL_ONE);
-  /* The quad's orientation follows the eye; never cull it. */
-  glDisable (GL_CULL_FACE);
-  glBindVertexArray (il->quad_vao);
-  glDrawArrays (GL_TRIANGLES, 0, (GLsizei) (6 * n));
-  stats->reflections = n;
-  stats->draw_calls++;
-}
-
 void
 pl_illumination_draw (PlIllumination *il, const PlRenderOptions *opt, const PlView *view,
                       const float view_proj[16], const PlBitset *drawn, const guint *lights,
@@ -569,8 +373,8 @@ pl_illumination_draw (PlIllumination *il, const PlRenderOptions *opt, const PlVi
   glDepthFunc (GL_LEQUAL);
   if (opt->shadow_maps && il->n_decals > 0)
     draw_shadows (il, view_proj, drawn, lights, n_lights, stats);
-  if (opt->floor_reflection && il->reflect_prog != 0)
-    draw_reflections (il, view, view_proj, drawn, stats);
+  if (opt->floor_reflection && il->reflection != NULL)
+    pl_reflection_draw (il->reflection, view, view_proj, drawn, stats);
   glBindTexture (GL_TEXTURE_2D, 0);
   glBlendFunc (GL_ONE, GL_ZERO);
   glDepthFunc (GL_LESS);

@@ -118,7 +118,25 @@ guint    pl_sw_lighting_compute  (PlSwLighting *swl, const PlRenderOptions *opt,
 const guint8 *pl_sw_lighting_colors (PlSwLighting *swl, gboolean separate);
 guint    pl_sw_lighting_n_lights (PlSwLighting *swl);
 
+/* A cell counts as drawn when any of its architecture triangles is (`drawn`
+ * marks the frame's triangles; NULL: everything): a polygon-level set lists
+ * them one by one instead of setting the cell. */
+static inline gboolean
+pl_model_cell_drawn (const PlModel *model, const PlBitset *drawn, guint cell)
+{
+  if (drawn == NULL)
+    return TRUE;
+  if (cell >= model->n_cells)
+    return FALSE;
+  PlRange r = model->cell_tris[cell];
+  for (guint t = r.first; t < r.first + r.count; t++)
+    if (pl_bitset_get (drawn, t))
+      return TRUE;
+  return FALSE;
+}
+
 /* pl-illumination.c */
+GLuint   pl_illumination_texture_new (const guint8 *texels, guint size);
 PlIllumination *pl_illumination_new  (const PlScene *scene, const PlModel *model,
                                       const PlRenderOptions *opt, GError **error);
 void     pl_illumination_free        (PlIllumination *il);
@@ -129,6 +147,14 @@ void     pl_illumination_free        (PlIllumination *il);
 void     pl_illumination_draw        (PlIllumination *il, const PlRenderOptions *opt, const PlView *view,
                                       const float view_proj[16], const PlBitset *drawn,
                                       const guint *lights, guint n_lights, PlRenderStats *stats);
+
+/* pl-reflection.c: the floor reflection map */
+typedef struct _PlReflection PlReflection;
+PlReflection *pl_reflection_new      (const PlScene *scene, const PlModel *model, double range, GError **error);
+void     pl_reflection_free          (PlReflection *rf);
+/* Blending and depth state set by the caller (additive func chosen here). */
+void     pl_reflection_draw          (PlReflection *rf, const PlView *view, const float view_proj[16],
+                                      const PlBitset *drawn, PlRenderStats *stats);
 
 /* pl-renderer-draw.c: the runs a visible set selects (sorted, coalesced);
  * also leaves the selection in r->tri_mark when set != NULL. */

@@ -10,12 +10,8 @@
 #include "pl-render-private.h"
 
 /* Per-frame drawing: from a PlVisibleSet to triangle runs, optional CPU
- * back-face culling and software lighting, then one of two submissions.
- *
- * Streamed index lists against multi-draw ranges, measured on llvmpipe
- * (Mesa 22.3, 2 threads) with `test-render --bench-submit` on the
- * department scene at 1280x1024; see pl_renderer_choose_submit() below for
- * the figures and the reasoning behind PL_SUBMIT_AUTO. */
+ * back-face culling and software lighting, then one of two submissions
+ * (streamed index list or multi-draw ranges; see choose_submit()). */
 
 static guint64
 now_ns (void)
@@ -186,21 +182,36 @@ cull_back_faces (PlRenderer *r, const PlView *view, const PlRunList *in, PlRunLi
     }
 }
 
-/* PL_SUBMIT_AUTO. Measured on llvmpipe (Mesa 22.3.6, 2 cores), department
- * tour, `test-render --bench-submit`: see the report in docs. Streaming wins
- * whenever the set is fragmented (polygon-level sets, CPU back-face culling):
- * one glDrawElements over a few hundred KB of indices costs a memcpy, while
- * glMultiDrawElements pays llvmpipe's per-draw setup (state validation and a
- * vertex fetch pass per sub-draw) for every run. With only a few long runs
- * (object-level sets, hw lighting, no CPU culling) multi-draw avoids the
- * copy and is as fast or slightly faster. So: multi-draw when the runs are
- * few and long, streaming otherwise. */
+/* PL_SUBMIT_AUTO: multi-draw for few long runs, a streamed index list for
+ * many short ones.
+ *
+ * Measured on llvmpipe (Mesa 22.3.6, LLVM 15, 2 cores, shared with other
+ * jobs), the department tour, 96 frames spread over the path, every frame
+ * drawn stream / multi / multi / stream and timed to glFinish; paired
+ * median of multi ÷ stream per frame, at 160x128 so that rasterisation does
+ * not hide the submission cost (at 1280x1024 all ratios are 0.90-1.12,
+ * i.e. noise around fill):
+ *   hw, object-level sets, few long runs:   none 1 run 0.99, vfc-box 13 runs
+ *     0.96, pvs+vfc 14 runs 0.99, dv-object 6 runs 1.01
+ *   hw, dv-polygon, 110 runs of ~11 triangles:                      1.03
+ *   sw with CPU back-face culling, thousands of 2-5 triangle runs:
+ *     none 13837 runs 1.01, vfc-box 3791 runs 1.05, pvs+vfc 1.00
+ * So the two are within a few per cent: neither changes the vertex work,
+ * which dominates. Why: llvmpipe runs glMultiDrawElements as a loop of
+ * draws in its draw module, each sub-draw shading its own index range, so
+ * the vertices shaded are the same as for one glDrawElements over the
+ * concatenated indices; what differs is a fixed cost per sub-draw (state
+ * setup, a fresh vertex cache), which shows only with hundreds of tiny runs,
+ * against the stream's cost of copying 12 bytes per triangle, uploading
+ * them (llvmpipe copies buffer data once more) and Mesa scanning the new
+ * indices for their bounds, which shows only with long runs. Hence the
+ * rule below: multi-draw when runs average 32 triangles or more. */
 static PlSubmitMode
 choose_submit (const PlRenderOptions *opt, const PlRunList *runs, guint triangles)
 {
   if (opt->submit != PL_SUBMIT_AUTO)
     return opt->submit;
-  return runs->n <= 64 || triangles / MAX (runs->n, 1u) >= 256 ? PL_SUBMIT_MULTI_DRAW : PL_SUBMIT_STREAM;
+  return triangles >= 32 * runs->n ? PL_SUBMIT_MULTI_DRAW : PL_SUBMIT_STREAM;
 }
 
 /* Issues the draw. The CPU-side preparation (index stream, run tables and

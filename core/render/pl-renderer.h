@@ -59,7 +59,8 @@ typedef enum {
 
 /* How the visible set reaches the GPU. */
 typedef enum {
-  PL_SUBMIT_AUTO,        /* the faster one measured on llvmpipe (see pl-renderer.c) */
+  PL_SUBMIT_AUTO,        /* multi-draw when runs average >= 32 triangles, else stream
+                          * (measured on llvmpipe: pl-renderer-draw.c) */
   PL_SUBMIT_STREAM,      /* one index buffer built and uploaded per frame, one draw */
   PL_SUBMIT_MULTI_DRAW,  /* coalesced runs of the static index buffer, glMultiDrawElements */
 } PlSubmitMode;

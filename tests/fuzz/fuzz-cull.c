@@ -113,10 +113,17 @@ random_scene (guint32 seed)
   guint n_obj = g_rand_int_range (r, 0, 4 * nx * ny + 1);
   for (guint k = 0; k < n_obj && n_types > 0; k++)
     {
+      /* Furniture stands inside its cell (off the walls), as in a valid scene:
+       * its bounding circle keeps clear of the cell's sides. */
       const PlCell *c = &s->cells.v[g_rand_int_range (r, 0, (gint32) s->cells.n)];
-      double x = g_rand_double_range (r, c->polygon.v[0].x + 0.3, c->polygon.v[2].x - 0.3);
-      double y = g_rand_double_range (r, c->polygon.v[0].y + 0.3, c->polygon.v[2].y - 0.3);
-      pl_scene_add_object (s, g_rand_int_range (r, 0, (gint32) n_types), 0, pl_vec3 (x, y, 0),
+      guint type = g_rand_int_range (r, 0, (gint32) n_types);
+      const PlFurnitureType *ft = pl_catalog_get (s->catalog, type);
+      double m = hypot (ft->half_extent.x, ft->half_extent.y) + thick / 2 + 0.01;
+      double x0 = c->polygon.v[0].x + m, x1 = c->polygon.v[2].x - m;
+      double y0 = c->polygon.v[0].y + m, y1 = c->polygon.v[2].y - m;
+      if (x1 <= x0 || y1 <= y0)
+        continue;
+      pl_scene_add_object (s, type, 0, pl_vec3 (g_rand_double_range (r, x0, x1), g_rand_double_range (r, y0, y1), 0),
                            g_rand_double_range (r, 0, 2 * G_PI), pl_vec3 (1, 1, 1));
     }
   pl_scene_finish (s);

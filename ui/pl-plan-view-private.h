@@ -1,0 +1,86 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* pl-plan-view-private.h: the plan view's struct, shared by pl-plan-view.c
+ * (results, drawing, controls) and pl-plan-view-input.c (pointer and keys). */
+#pragma once
+
+#include "pl-plan-view.h"
+
+G_BEGIN_DECLS
+
+typedef enum {
+  PLAN_DRAG_NONE,
+  PLAN_DRAG_PAN,
+  PLAN_DRAG_OBJECT,     /* moving furniture */
+  PLAN_DRAG_CLICK,      /* pressed; becomes a pan once it moves */
+} PlanDragMode;
+
+struct _PlPlanView {
+  GtkWidget       parent_instance;
+
+  PlDocument     *doc;
+  PlGlView       *gl_view;
+  PlPlanPainter  *painter;
+  gboolean        dark;
+
+  PlPlanTransform t;
+  gboolean        fitted;          /* fitted to the current scene once it had a size */
+  PlCullMethod    method;
+  PlPlanOverlay   overlay;
+  char           *tool;
+  guint           storey;
+  gint            viewer_storey;   /* the viewer's storey last seen, -1 before */
+
+  /* Live results, recomputed when drawn after the camera or the scene changed. */
+  gboolean        stale;
+  gboolean        have_view;
+  PlView          view;
+  PlVisibleSet    set;
+  PlVisibleSet    dv_set;          /* DV's own set when the method is not DV (for its wedges) */
+  PlDvTrace      *trace;
+  PlBitset        pvs_cells, pvs_objects;
+  gboolean        have_pvs;
+
+  /* Teaching mode (borrowed from the teaching panel). */
+  const PlDvTrace    *shown_trace;
+  PlView              shown_view;
+  const PlVisibleSet *shown_set;
+  gint                shown_step;
+
+  /* The last drawing. */
+  PlPlanFrame     last_frame;
+  gboolean        have_last;
+  double          last_draw_us;
+  guint           draw_count;
+
+  /* Controls over the plan. */
+  GtkWidget      *storey_dropdown;
+  GtkStringList  *storey_names;
+  gboolean        filling_storeys;
+  GtkWidget      *legend_pvs;      /* the "In the PVS only" entry */
+  GtkWidget      *legend_wedge;
+  GtkWidget      *legend_frustum;
+
+  /* Input. */
+  PlanDragMode    drag_mode;
+  PlPlanTransform drag_start;
+  gint            drag_object;
+  gint            press_door;
+  PlVec2          grab_offset;     /* object centre minus the pointer, metres */
+  PlVec2          press_world;
+  guint           merge_serial;
+  double          pointer_x, pointer_y;
+  gboolean        have_pointer;
+  double          zoom_start_scale;
+};
+
+/* Results out of date: recompute on the next draw. */
+void  _pl_plan_view_invalidate   (PlPlanView *self);
+PlScene *_pl_plan_view_scene     (PlPlanView *self);
+/* Zooms by `factor` around widget point (x, y). */
+void  _pl_plan_view_zoom_at      (PlPlanView *self, double x, double y, double factor);
+void  _pl_plan_view_pan          (PlPlanView *self, double dx, double dy);
+
+/* Installs the gestures and the key controller (pl-plan-view-input.c). */
+void  _pl_plan_view_init_input   (PlPlanView *self);
+
+G_END_DECLS

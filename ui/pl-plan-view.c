@@ -1,0 +1,713 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* pl-plan-view.c: the plan view — its live culling results, its drawing
+ * through the plan painter, and the controls over it (storey, overlay,
+ * zoom, legend). Pointer and key input are in pl-plan-view-input.c. */
+#define G_LOG_DOMAIN "pl-plan-view"
+#include "config.h"
+
+#include <math.h>
+#include <glib/gi18n.h>
+
+#include "pl-plan-view-private.h"
+
+G_DEFINE_FINAL_TYPE (PlPlanView, pl_plan_view, GTK_TYPE_WIDGET)
+
+enum {
+  PROP_0,
+  PROP_METHOD,
+  PROP_TOOL,
+  PROP_OVERLAY,
+  PROP_STOREY,
+  N_PROPS
+};
+static GParamSpec *props[N_PROPS];
+
+/* Margins around the plan when fitting, pixels: clear of the controls above
+ * and of the legend below. */
+#define FIT_MARGIN 12
+#define FIT_TOP    48
+#define FIT_BOTTOM 36
+
+static gboolean
+is_dv (PlCullMethod m)
+{
+  return m == PL_CULL_DV_OBJECT || m == PL_CULL_DV_POLYGON;
+}
+
+PlScene *
+_pl_plan_view_scene (PlPlanView *self)
+{
+  return self->doc ? pl_document_get_scene (self->doc) : NULL;
+}
+
+void
+_pl_plan_view_invalidate (PlPlanView *self)
+{
+  self->stale = TRUE;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+/* ---- style ---- */
+
+static void
+update_style (PlPlanView *self)
+{
+  GtkSettings *settings = gtk_widget_get_settings (GTK_WIDGET (self));
+  gboolean prefer_dark = FALSE;
+  g_autofree char *theme = NULL;
+  g_object_get (settings, "gtk-application-prefer-dark-theme", &prefer_dark, "gtk-theme-name", &theme, NULL);
+  gboolean dark = prefer_dark || (theme != NULL && g_str_has_suffix (theme, "-dark"));
+  if (dark == self->dark && self->painter != NULL)
+    return;
+  self->dark = dark;
+  PlPlanStyle style;
+  pl_plan_style_init (&style, dark);
+  pl_plan_painter_set_style (self->painter, &style);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+static void
+on_settings_notify (GObject *settings, GParamSpec *pspec, gpointer data)
+{
+  update_style (PL_PLAN_VIEW (data));
+}
+
+/* ---- storeys ---- */
+
+static void
+fill_storeys (PlPlanView *self)
+{
+  PlScene *scene = _pl_plan_view_scene (self);
+  guint n = scene ? scene->storeys.n : 0;
+  self->filling_storeys = TRUE;
+  g_autoptr (GPtrArray) names = g_ptr_array_new ();
+  for (guint i = 0; i < n; i++)
+    g_ptr_array_add (names, scene->storeys.v[i].name);
+  g_ptr_array_add (names, NULL);
+  gtk_string_list_splice (self->storey_names, 0, g_list_model_get_n_items (G_LIST_MODEL (self->storey_names)),
+                          (const char *const *) names->pdata);
+  if (self->storey >= n)
+    self->storey = 0;
+  gtk_drop_down_set_selected (GTK_DROP_DOWN (self->storey_dropdown), self->storey);
+  gtk_widget_set_visible (self->storey_dropdown, n > 1);
+  self->filling_storeys = FALSE;
+}
+
+static void
+on_storey_selected (GObject *dropdown, GParamSpec *pspec, gpointer data)
+{
+  PlPlanView *self = data;
+  guint row = gtk_drop_down_get_selected (GTK_DROP_DOWN (dropdown));
+  if (!self->filling_storeys && row != GTK_INVALID_LIST_POSITION)
+    pl_plan_view_set_storey (self, row);
+}
+
+void
+pl_plan_view_set_storey (PlPlanView *self, guint storey)
+{
+  PlScene *scene = _pl_plan_view_scene (self);
+  if (scene != NULL && storey >= scene->storeys.n)
+    return;
+  if (storey == self->storey)
+    return;
+  self->storey = storey;
+  if (gtk_drop_down_get_selected (GTK_DROP_DOWN (self->storey_dropdown)) != storey)
+    gtk_drop_down_set_selected (GTK_DROP_DOWN (self->storey_dropdown), storey);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_STOREY]);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+guint pl_plan_view_get_storey (PlPlanView *self) { return self->storey; }
+
+/* ---- view transform ---- */
+
+/* Keeps the transform's viewport the widget's size (centre and scale stay). */
+static void
+sync_size (PlPlanView *self)
+{
+  double w = MAX (gtk_widget_get_width (GTK_WIDGET (self)), 1);
+  double h = MAX (gtk_widget_get_height (GTK_WIDGET (self)), 1);
+  if (w != self->t.width || h != self->t.height)
+    pl_plan_transform_resize (&self->t, w, h);
+  PlScene *scene = _pl_plan_view_scene (self);
+  if (!self->fitted && scene != NULL && w > 1 && h > 1)
+    pl_plan_view_fit (self);
+}
+
+void
+pl_plan_view_fit (PlPlanView *self)
+{
+  PlScene *scene = _pl_plan_view_scene (self);
+  if (scene == NULL)
+    return;
+  pl_plan_transform_resize (&self->t, MAX (gtk_widget_get_width (GTK_WIDGET (self)), 1),
+                            MAX (gtk_widget_get_height (GTK_WIDGET (self)), 1));
+  PlBox2 box;
+  pl_plan_storey_bounds (scene, self->storey, &box);
+  if (box.min.x > box.max.x)
+    return;
+  /* Fit into the band between the controls at the top and the legend at
+   * the bottom, then move the centre so the plan sits in that band. */
+  double w = self->t.width, h = self->t.height;
+  double top = MIN (FIT_TOP, h / 4), bottom = MIN (FIT_BOTTOM, h / 4);
+  PlPlanTransform band = self->t;
+  pl_plan_transform_resize (&band, w, h - top - bottom);
+  pl_plan_transform_fit (&band, &box, FIT_MARGIN);
+  PlVec2 c = pl_vec2 ((box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2);
+  double band_cy = top + (h - top - bottom) / 2;
+  self->t.scale = band.scale;
+  self->t.center = pl_vec2 (c.x, c.y + (band_cy - h / 2) / band.scale);
+  self->fitted = w > 1;
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+const PlPlanTransform *
+pl_plan_view_get_transform (PlPlanView *self)
+{
+  sync_size (self);
+  return &self->t;
+}
+
+void
+_pl_plan_view_zoom_at (PlPlanView *self, double x, double y, double factor)
+{
+  sync_size (self);
+  pl_plan_transform_zoom_at (&self->t, pl_vec2 (x, y), factor);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+void
+_pl_plan_view_pan (PlPlanView *self, double dx, double dy)
+{
+  pl_plan_transform_pan (&self->t, dx, dy);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+/* ---- results ---- */
+
+static void
+update_legend (PlPlanView *self)
+{
+  gtk_widget_set_visible (self->legend_pvs, self->have_pvs);
+  gtk_widget_set_visible (self->legend_wedge, self->overlay == PL_PLAN_OVERLAY_DV);
+  gtk_widget_set_visible (self->legend_frustum, self->overlay == PL_PLAN_OVERLAY_PVS);
+}
+
+/* The culler's set for the 3D view's camera, DV's trace (from dv-object
+ * when the method is not DV), and the PVS of the eye's cells. */
+static void
+ensure_results (PlPlanView *self)
+{
+  if (!self->stale)
+    return;
+  self->stale = FALSE;
+  PlScene *scene = _pl_plan_view_scene (self);
+  PlCuller *culler = self->doc ? pl_document_get_culler (self->doc) : NULL;
+  gboolean had_pvs = self->have_pvs;
+  self->have_view = FALSE;
+  self->have_pvs = FALSE;
+  pl_dv_trace_reset (self->trace);
+  if (scene == NULL || culler == NULL || self->gl_view == NULL)
+    return;
+  pl_gl_view_get_view (self->gl_view, &self->view);
+  PlCullMethod m = self->overlay == PL_PLAN_OVERLAY_PVS ? PL_CULL_PVS_VFC : self->method;
+  self->have_view = pl_culler_run (culler, m, &self->view, &self->set, is_dv (m) ? self->trace : NULL);
+  if (self->have_view && !is_dv (m) && self->overlay == PL_PLAN_OVERLAY_DV)
+    pl_culler_run (culler, PL_CULL_DV_OBJECT, &self->view, &self->dv_set, self->trace);
+  if (self->have_view)
+    self->have_pvs = pl_plan_pvs_of_view (pl_document_get_pvs (self->doc), scene, &self->view, &self->pvs_cells,
+                                          &self->pvs_objects);
+
+  /* The plan follows the viewer up and down the stairs. */
+  if (self->have_view && (gint) self->view.storey != self->viewer_storey)
+    {
+      self->viewer_storey = (gint) self->view.storey;
+      pl_plan_view_set_storey (self, self->view.storey);
+    }
+  if (had_pvs != self->have_pvs)
+    update_legend (self);
+}
+
+static void
+pl_plan_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
+{
+  PlPlanView *self = PL_PLAN_VIEW (widget);
+  int w = gtk_widget_get_width (widget), h = gtk_widget_get_height (widget);
+  PlScene *scene = _pl_plan_view_scene (self);
+  if (scene != NULL && w > 0 && h > 0)
+    {
+      sync_size (self);
+      ensure_results (self);
+      PlPlanFrame *f = &self->last_frame;
+      pl_plan_frame_init (f, scene, self->storey);
+      f->model = pl_document_get_model (self->doc);
+      f->overlay = self->overlay;
+      f->selected_object = pl_document_get_selected (self->doc);
+      if (self->shown_trace != NULL)
+        {
+          f->view = &self->shown_view;
+          f->set = self->shown_set;
+          f->trace = self->shown_trace;
+          f->highlight_step = self->shown_step;
+          f->overlay = PL_PLAN_OVERLAY_DV;
+        }
+      else if (self->have_view)
+        {
+          f->view = &self->view;
+          f->set = &self->set;
+          f->trace = self->overlay == PL_PLAN_OVERLAY_DV ? self->trace : NULL;
+        }
+      if (self->have_pvs)
+        {
+          f->pvs_cells = &self->pvs_cells;
+          f->pvs_objects = &self->pvs_objects;
+        }
+      cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, w, h));
+      gint64 t0 = g_get_monotonic_time ();
+      pl_plan_painter_draw (self->painter, cr, &self->t, f);
+      self->last_draw_us = (double) (g_get_monotonic_time () - t0);
+      cairo_destroy (cr);
+      self->have_last = TRUE;
+      self->draw_count++;
+      if (self->draw_count % 200 == 1)
+        g_debug ("plan of %d×%d drawn in %.0f µs", w, h, self->last_draw_us);
+    }
+  GTK_WIDGET_CLASS (pl_plan_view_parent_class)->snapshot (widget, snapshot);
+}
+
+const PlPlanFrame *
+pl_plan_view_get_last_frame (PlPlanView *self, double *draw_us)
+{
+  if (draw_us)
+    *draw_us = self->last_draw_us;
+  return self->have_last ? &self->last_frame : NULL;
+}
+
+guint pl_plan_view_get_draw_count (PlPlanView *self) { return self->draw_count; }
+
+void
+pl_plan_view_show_trace (PlPlanView *self, const PlDvTrace *trace, const PlView *camera, const PlVisibleSet *set,
+                         gint step)
+{
+  self->shown_trace = trace;
+  self->shown_set = trace ? set : NULL;
+  self->shown_step = trace ? step : -1;
+  if (trace && camera)
+    self->shown_view = *camera;
+  if (trace && camera && camera->storey != self->storey)
+    pl_plan_view_set_storey (self, camera->storey);
+  gtk_widget_queue_draw (GTK_WIDGET (self));
+}
+
+/* ---- document and 3D view ---- */
+
+static void
+on_document_changed (PlDocument *doc, guint flags, gpointer changes, gpointer data)
+{
+  PlPlanView *self = data;
+  if (flags & PL_DOCUMENT_SCENE)
+    {
+      self->fitted = FALSE;
+      self->viewer_storey = -1;
+      self->storey = 0;
+      self->shown_trace = NULL;
+      fill_storeys (self);
+    }
+  _pl_plan_view_invalidate (self);
+}
+
+static void
+on_selected_notify (GObject *doc, GParamSpec *pspec, gpointer data)
+{
+  gtk_widget_queue_draw (GTK_WIDGET (data));
+}
+
+void
+pl_plan_view_set_document (PlPlanView *self, PlDocument *doc)
+{
+  if (self->doc == doc)
+    return;
+  if (self->doc)
+    g_signal_handlers_disconnect_by_data (self->doc, self);
+  g_set_object (&self->doc, doc);
+  if (doc)
+    {
+      g_signal_connect_object (doc, "changed", G_CALLBACK (on_document_changed), self, 0);
+      g_signal_connect_object (doc, "notify::selected", G_CALLBACK (on_selected_notify), self, 0);
+    }
+  on_document_changed (doc, PL_DOCUMENT_SCENE, NULL, self);
+}
+
+static void
+on_view_changed (PlGlView *gl_view, gpointer data)
+{
+  _pl_plan_view_invalidate (PL_PLAN_VIEW (data));
+}
+
+void
+pl_plan_view_set_gl_view (PlPlanView *self, PlGlView *gl_view)
+{
+  if (self->gl_view == gl_view)
+    return;
+  if (self->gl_view)
+    g_signal_handlers_disconnect_by_data (self->gl_view, self);
+  g_set_object (&self->gl_view, gl_view);
+  if (gl_view)
+    g_signal_connect_object (gl_view, "view-changed", G_CALLBACK (on_view_changed), self, 0);
+  _pl_plan_view_invalidate (self);
+}
+
+void
+pl_plan_view_set_method (PlPlanView *self, const char *name)
+{
+  PlCullMethod m;
+  if (name == NULL || !pl_cull_method_from_name (name, &m) || m == self->method)
+    return;
+  self->method = m;
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_METHOD]);
+  _pl_plan_view_invalidate (self);
+}
+
+void
+pl_plan_view_set_tool (PlPlanView *self, const char *tool)
+{
+  if (g_strcmp0 (tool, self->tool) == 0)
+    return;
+  g_free (self->tool);
+  self->tool = g_strdup (tool ? tool : "select");
+  gtk_widget_set_cursor_from_name (GTK_WIDGET (self), g_strcmp0 (self->tool, "select") == 0 ? NULL : "crosshair");
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_TOOL]);
+}
+
+void
+pl_plan_view_set_overlay (PlPlanView *self, PlPlanOverlay overlay)
+{
+  if (overlay == self->overlay)
+    return;
+  self->overlay = overlay;
+  /* Figure 6 needs a PVS: ask for one, as choosing PVS + VFC does. */
+  if (overlay == PL_PLAN_OVERLAY_PVS && self->doc && pl_document_get_pvs (self->doc) == NULL)
+    pl_document_compute_pvs (self->doc);
+  update_legend (self);
+  g_object_notify_by_pspec (G_OBJECT (self), props[PROP_OVERLAY]);
+  _pl_plan_view_invalidate (self);
+}
+
+PlPlanOverlay pl_plan_view_get_overlay (PlPlanView *self) { return self->overlay; }
+
+/* ---- controls ---- */
+
+typedef enum { SWATCH_VISIBLE, SWATCH_PVS, SWATCH_CULLED, SWATCH_WEDGE, SWATCH_FRUSTUM } SwatchKind;
+
+static void
+draw_swatch (GtkDrawingArea *area, cairo_t *cr, int w, int h, gpointer data)
+{
+  PlPlanView *self = PL_PLAN_VIEW (g_object_get_data (G_OBJECT (area), "plan-view"));
+  const PlPlanStyle *st = pl_plan_painter_get_style (self->painter);
+  SwatchKind kind = GPOINTER_TO_INT (data);
+  const PlRgba *c = kind == SWATCH_VISIBLE ? &st->cell_visible : kind == SWATCH_PVS ? &st->cell_pvs
+                    : kind == SWATCH_CULLED ? &st->cell_culled : kind == SWATCH_WEDGE ? &st->wedge : &st->frustum;
+  cairo_rectangle (cr, 0.5, 0.5, w - 1, h - 1);
+  if (kind >= SWATCH_WEDGE)
+    {
+      cairo_set_source_rgba (cr, st->cell_visible.r, st->cell_visible.g, st->cell_visible.b, 1);
+      cairo_fill_preserve (cr);
+    }
+  cairo_set_source_rgba (cr, c->r, c->g, c->b, c->a);
+  cairo_fill_preserve (cr);
+  cairo_set_source_rgba (cr, st->cell_outline.r, st->cell_outline.g, st->cell_outline.b, 1);
+  cairo_set_line_width (cr, 1);
+  cairo_stroke (cr);
+}
+
+static GtkWidget *
+legend_entry (PlPlanView *self, SwatchKind kind, const char *text, const char *tooltip)
+{
+  GtkWidget *box = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 4);
+  GtkWidget *swatch = gtk_drawing_area_new ();
+  gtk_drawing_area_set_content_width (GTK_DRAWING_AREA (swatch), 12);
+  gtk_drawing_area_set_content_height (GTK_DRAWING_AREA (swatch), 12);
+  gtk_widget_set_valign (swatch, GTK_ALIGN_CENTER);
+  g_object_set_data (G_OBJECT (swatch), "plan-view", self);
+  gtk_drawing_area_set_draw_func (GTK_DRAWING_AREA (swatch), draw_swatch, GINT_TO_POINTER (kind), NULL);
+  gtk_box_append (GTK_BOX (box), swatch);
+  gtk_box_append (GTK_BOX (box), gtk_label_new (text));
+  gtk_widget_set_tooltip_text (box, tooltip);
+  return box;
+}
+
+static GtkWidget *
+icon_button (const char *icon, const char *action, const char *tooltip)
+{
+  GtkWidget *b = gtk_button_new_from_icon_name (icon);
+  gtk_actionable_set_action_name (GTK_ACTIONABLE (b), action);
+  gtk_widget_set_tooltip_text (b, tooltip);
+  gtk_accessible_update_property (GTK_ACCESSIBLE (b), GTK_ACCESSIBLE_PROPERTY_LABEL, tooltip, -1);
+  return b;
+}
+
+static GtkWidget *
+overlay_button (const char *label, const char *target, const char *tooltip)
+{
+  GtkWidget *b = gtk_toggle_button_new_with_label (label);
+  gtk_actionable_set_action_name (GTK_ACTIONABLE (b), "plan.overlay");
+  gtk_actionable_set_action_target (GTK_ACTIONABLE (b), "s", target);
+  gtk_widget_set_tooltip_text (b, tooltip);
+  return b;
+}
+
+static void
+ensure_css (void)
+{
+  static gboolean done;
+  if (done || gdk_display_get_default () == NULL)
+    return;
+  done = TRUE;
+  g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
+  gtk_css_provider_load_from_data (css,
+                                   ".pl-plan-panel { background-color: alpha(@theme_base_color, 0.92);"
+                                   " border-radius: 8px; padding: 4px 8px;"
+                                   " box-shadow: 0 1px 3px alpha(black, 0.25); }"
+                                   ".pl-plan-legend { font-size: smaller; }", -1);
+  gtk_style_context_add_provider_for_display (gdk_display_get_default (), GTK_STYLE_PROVIDER (css),
+                                              GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
+}
+
+static void
+build_controls (PlPlanView *self)
+{
+  ensure_css ();
+  GtkWidget *top = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
+  gtk_widget_set_valign (top, GTK_ALIGN_START);
+  gtk_widget_set_margin_start (top, 8);
+  gtk_widget_set_margin_end (top, 8);
+  gtk_widget_set_margin_top (top, 8);
+  gtk_widget_set_can_target (top, TRUE);
+
+  self->storey_names = gtk_string_list_new (NULL);
+  self->storey_dropdown = gtk_drop_down_new (G_LIST_MODEL (g_object_ref (self->storey_names)), NULL);
+  gtk_widget_set_tooltip_text (self->storey_dropdown, _("Storey shown in the plan"));
+  gtk_accessible_update_property (GTK_ACCESSIBLE (self->storey_dropdown), GTK_ACCESSIBLE_PROPERTY_LABEL,
+                                  _("Storey"), -1);
+  gtk_widget_set_valign (self->storey_dropdown, GTK_ALIGN_START);
+  g_signal_connect_object (self->storey_dropdown, "notify::selected", G_CALLBACK (on_storey_selected), self, 0);
+  gtk_box_append (GTK_BOX (top), self->storey_dropdown);
+
+  GtkWidget *spacer = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
+  gtk_widget_set_hexpand (spacer, TRUE);
+  gtk_widget_set_can_target (spacer, FALSE);
+  gtk_box_append (GTK_BOX (top), spacer);
+
+  GtkWidget *overlay = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
+  gtk_widget_add_css_class (overlay, "linked");
+  gtk_widget_set_valign (overlay, GTK_ALIGN_START);
+  gtk_box_append (GTK_BOX (overlay),
+                  overlay_button (_("DV"), "dv", _("Show the wedges of dynamic visibility through each portal sequence")));
+  gtk_box_append (GTK_BOX (overlay),
+                  overlay_button (_("PVS"), "pvs", _("Show what the potential visible set and view frustum culling keep instead")));
+  gtk_box_append (GTK_BOX (top), overlay);
+
+  GtkWidget *zoom = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
+  gtk_widget_add_css_class (zoom, "linked");
+  gtk_widget_set_valign (zoom, GTK_ALIGN_START);
+  gtk_box_append (GTK_BOX (zoom), icon_button ("zoom-out-symbolic", "plan.zoom-out", _("Zoom out (−)")));
+  gtk_box_append (GTK_BOX (zoom), icon_button ("zoom-in-symbolic", "plan.zoom-in", _("Zoom in (+)")));
+  gtk_box_append (GTK_BOX (zoom), icon_button ("zoom-fit-best-symbolic", "plan.fit", _("Fit the plan to the view (0)")));
+  gtk_box_append (GTK_BOX (top), zoom);
+  gtk_widget_set_parent (top, GTK_WIDGET (self));
+
+  GtkWidget *legend = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 10);
+  gtk_widget_add_css_class (legend, "pl-plan-panel");
+  gtk_widget_add_css_class (legend, "pl-plan-legend");
+  gtk_widget_set_halign (legend, GTK_ALIGN_START);
+  gtk_widget_set_valign (legend, GTK_ALIGN_END);
+  gtk_widget_set_margin_start (legend, 8);
+  gtk_widget_set_margin_bottom (legend, 8);
+  gtk_widget_set_margin_end (legend, 8);
+  gtk_box_append (GTK_BOX (legend), legend_entry (self, SWATCH_VISIBLE, _("Drawn"),
+                                                  _("Cells visited and furniture drawn by the culling method")));
+  self->legend_pvs = legend_entry (self, SWATCH_PVS, _("PVS only"),
+                                   _("In the potential visible set of the viewer's cell, but not drawn"));
+  gtk_box_append (GTK_BOX (legend), self->legend_pvs);
+  gtk_box_append (GTK_BOX (legend), legend_entry (self, SWATCH_CULLED, _("Culled"), _("Not drawn")));
+  self->legend_wedge = legend_entry (self, SWATCH_WEDGE, _("Sight wedges"),
+                                     _("The view wedge narrowed through each portal it passes"));
+  gtk_box_append (GTK_BOX (legend), self->legend_wedge);
+  self->legend_frustum = legend_entry (self, SWATCH_FRUSTUM, _("View frustum"),
+                                       _("The view frustum, which PVS + view frustum culling applies after the PVS"));
+  gtk_box_append (GTK_BOX (legend), self->legend_frustum);
+  gtk_widget_set_can_target (legend, FALSE);
+  gtk_widget_set_parent (legend, GTK_WIDGET (self));
+  update_legend (self);
+}
+
+/* ---- actions ---- */
+
+static void
+fit_action (GtkWidget *widget, const char *name, GVariant *param)
+{
+  pl_plan_view_fit (PL_PLAN_VIEW (widget));
+}
+
+static void
+zoom_action (GtkWidget *widget, const char *name, GVariant *param)
+{
+  PlPlanView *self = PL_PLAN_VIEW (widget);
+  double factor = g_str_equal (name, "plan.zoom-in") ? 1.25 : 0.8;
+  _pl_plan_view_zoom_at (self, gtk_widget_get_width (widget) / 2.0, gtk_widget_get_height (widget) / 2.0, factor);
+}
+
+/* ---- object ---- */
+
+static void
+pl_plan_view_get_property (GObject *object, guint prop_id, GValue *value, GParamSpec *pspec)
+{
+  PlPlanView *self = PL_PLAN_VIEW (object);
+  switch (prop_id)
+    {
+    case PROP_METHOD: g_value_set_string (value, pl_cull_method_name (self->method)); break;
+    case PROP_TOOL: g_value_set_string (value, self->tool); break;
+    case PROP_OVERLAY: g_value_set_string (value, self->overlay == PL_PLAN_OVERLAY_PVS ? "pvs" : "dv"); break;
+    case PROP_STOREY: g_value_set_uint (value, self->storey); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    }
+}
+
+static void
+pl_plan_view_set_property (GObject *object, guint prop_id, const GValue *value, GParamSpec *pspec)
+{
+  PlPlanView *self = PL_PLAN_VIEW (object);
+  switch (prop_id)
+    {
+    case PROP_METHOD: pl_plan_view_set_method (self, g_value_get_string (value)); break;
+    case PROP_TOOL: pl_plan_view_set_tool (self, g_value_get_string (value)); break;
+    case PROP_OVERLAY:
+      pl_plan_view_set_overlay (self, g_strcmp0 (g_value_get_string (value), "pvs") == 0 ? PL_PLAN_OVERLAY_PVS
+                                                                                      : PL_PLAN_OVERLAY_DV);
+      break;
+    case PROP_STOREY: pl_plan_view_set_storey (self, g_value_get_uint (value)); break;
+    default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    }
+}
+
+static void
+pl_plan_view_root (GtkWidget *widget)
+{
+  GTK_WIDGET_CLASS (pl_plan_view_parent_class)->root (widget);
+  GtkSettings *settings = gtk_widget_get_settings (widget);
+  g_signal_connect_object (settings, "notify::gtk-application-prefer-dark-theme", G_CALLBACK (on_settings_notify),
+                           widget, 0);
+  g_signal_connect_object (settings, "notify::gtk-theme-name", G_CALLBACK (on_settings_notify), widget, 0);
+  update_style (PL_PLAN_VIEW (widget));
+}
+
+static void
+pl_plan_view_dispose (GObject *object)
+{
+  PlPlanView *self = PL_PLAN_VIEW (object);
+  GtkWidget *child;
+  while ((child = gtk_widget_get_first_child (GTK_WIDGET (self))) != NULL)
+    gtk_widget_unparent (child);
+  if (self->doc)
+    g_signal_handlers_disconnect_by_data (self->doc, self);
+  if (self->gl_view)
+    g_signal_handlers_disconnect_by_data (self->gl_view, self);
+  g_clear_object (&self->doc);
+  g_clear_object (&self->gl_view);
+  g_clear_object (&self->storey_names);
+  G_OBJECT_CLASS (pl_plan_view_parent_class)->dispose (object);
+}
+
+static void
+pl_plan_view_finalize (GObject *object)
+{
+  PlPlanView *self = PL_PLAN_VIEW (object);
+  pl_visible_set_clear (&self->set);
+  pl_visible_set_clear (&self->dv_set);
+  pl_bitset_clear (&self->pvs_cells);
+  pl_bitset_clear (&self->pvs_objects);
+  pl_dv_trace_free (self->trace);
+  pl_plan_painter_free (self->painter);
+  g_free (self->tool);
+  G_OBJECT_CLASS (pl_plan_view_parent_class)->finalize (object);
+}
+
+static void
+pl_plan_view_class_init (PlPlanViewClass *klass)
+{
+  GObjectClass *object_class = G_OBJECT_CLASS (klass);
+  GtkWidgetClass *widget_class = GTK_WIDGET_CLASS (klass);
+
+  object_class->dispose = pl_plan_view_dispose;
+  object_class->finalize = pl_plan_view_finalize;
+  object_class->get_property = pl_plan_view_get_property;
+  object_class->set_property = pl_plan_view_set_property;
+  widget_class->snapshot = pl_plan_view_snapshot;
+  widget_class->root = pl_plan_view_root;
+
+  props[PROP_METHOD] = g_param_spec_string ("method", NULL, NULL, "dv-object",
+                                            G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_TOOL] = g_param_spec_string ("tool", NULL, NULL, "select",
+                                          G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_OVERLAY] = g_param_spec_string ("overlay", NULL, NULL, "dv",
+                                             G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  props[PROP_STOREY] = g_param_spec_uint ("storey", NULL, NULL, 0, G_MAXUINT, 0,
+                                          G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
+  g_object_class_install_properties (object_class, N_PROPS, props);
+
+  gtk_widget_class_install_action (widget_class, "plan.fit", NULL, fit_action);
+  gtk_widget_class_install_action (widget_class, "plan.zoom-in", NULL, zoom_action);
+  gtk_widget_class_install_action (widget_class, "plan.zoom-out", NULL, zoom_action);
+  gtk_widget_class_install_property_action (widget_class, "plan.overlay", "overlay");
+
+  gtk_widget_class_set_layout_manager_type (widget_class, GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (widget_class, "plplanview");
+  gtk_widget_class_set_accessible_role (widget_class, GTK_ACCESSIBLE_ROLE_IMG);
+}
+
+static void
+pl_plan_view_init (PlPlanView *self)
+{
+  GtkWidget *widget = GTK_WIDGET (self);
+  self->painter = pl_plan_painter_new ();
+  self->trace = pl_dv_trace_new ();
+  self->method = PL_CULL_DV_OBJECT;
+  self->overlay = PL_PLAN_OVERLAY_DV;
+  self->tool = g_strdup ("select");
+  self->viewer_storey = -1;
+  self->shown_step = -1;
+  self->drag_object = -1;
+  self->press_door = -1;
+  self->stale = TRUE;
+  pl_plan_transform_init (&self->t, 1, 1);
+  gtk_widget_set_focusable (widget, TRUE);
+  gtk_widget_set_hexpand (widget, TRUE);
+  gtk_widget_set_vexpand (widget, TRUE);
+  gtk_widget_set_overflow (widget, GTK_OVERFLOW_HIDDEN);
+  gtk_accessible_update_property (GTK_ACCESSIBLE (widget), GTK_ACCESSIBLE_PROPERTY_LABEL, _("Plan view"),
+                                  GTK_ACCESSIBLE_PROPERTY_DESCRIPTION,
+                                  _("The plan of the storey, coloured by what the culling method draws. Drag to pan, "
+                                    "scroll to zoom, click a door to open or close it, drag furniture to move it"), -1);
+  build_controls (self);
+  _pl_plan_view_init_input (self);
+}
+
+GtkWidget *
+pl_plan_view_new (void)
+{
+  return g_object_new (PL_TYPE_PLAN_VIEW, NULL);
+}
+
+PlPlanView *
+pl_plan_view_attach (PlWindow *window)
+{
+  PlPlanView *plan = PL_PLAN_VIEW (pl_plan_view_new ());
+  pl_plan_view_set_document (plan, pl_window_get_document (window));
+  pl_plan_view_set_gl_view (plan, pl_window_get_gl_view (window));
+  g_object_bind_property (window, "method", plan, "method", G_BINDING_SYNC_CREATE);
+  g_object_bind_property (window, "tool", plan, "tool", G_BINDING_SYNC_CREATE);
+  GtkBox *slot = pl_window_get_slot (window, "plan_view_slot");
+  gtk_box_append (slot, GTK_WIDGET (plan));
+  gtk_widget_set_visible (GTK_WIDGET (slot), TRUE);
+  return plan;
+}

@@ -1,0 +1,666 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#define G_LOG_DOMAIN "pl-teaching-panel"
+#include "config.h"
+
+#include <math.h>
+#include <glib/gi18n.h>
+
+#include "pl-teaching-panel.h"
+#include "pl-wedge.h"
+
+/* ---- a row of the recursion tree: one trace step ---- */
+
+#define PL_TYPE_TRACE_ROW (pl_trace_row_get_type ())
+G_DECLARE_FINAL_TYPE (PlTraceRow, pl_trace_row, PL, TRACE_ROW, GObject)
+
+struct _PlTraceRow {
+  GObject parent_instance;
+  guint   step;
+};
+
+G_DEFINE_FINAL_TYPE (PlTraceRow, pl_trace_row, G_TYPE_OBJECT)
+
+static void pl_trace_row_class_init (PlTraceRowClass *klass) { }
+static void pl_trace_row_init (PlTraceRow *self) { }
+
+static PlTraceRow *
+trace_row_new (guint step)
+{
+  PlTraceRow *row = g_object_new (PL_TYPE_TRACE_ROW, NULL);
+  row->step = step;
+  return row;
+}
+
+/* ---- the panel ---- */
+
+struct _PlTeachingPanel {
+  GtkWidget     parent_instance;
+
+  PlDocument   *doc;
+  PlGlView     *gl_view;
+  PlPlanView   *plan;
+  GtkWindow    *window;         /* weak: its actions */
+  PlCullMethod  method;
+
+  gboolean      captured;
+  PlView        view;
+  PlVisibleSet  set;
+  PlDvTrace    *trace;
+  gint          step;
+  guint        *child_start;    /* children of each step (CSR, steps in order) */
+  guint        *children;
+  guint        *roots;
+  guint         n_roots;
+  char         *description;
+
+  GtkWidget    *position_label;
+  GtkWidget    *description_label;
+  GtkWidget    *list;
+  GtkTreeListModel *tree;
+  GtkSingleSelection *selection;
+  gboolean      selecting;
+};
+
+G_DEFINE_FINAL_TYPE (PlTeachingPanel, pl_teaching_panel, GTK_TYPE_WIDGET)
+
+static const PlDvStep *
+step_at (PlTeachingPanel *self, guint i)
+{
+  return pl_dv_trace_get_step (self->trace, i);
+}
+
+static const char *
+cell_name (PlTeachingPanel *self, guint cell)
+{
+  PlScene *scene = pl_document_get_scene (self->doc);
+  if (scene == NULL || cell >= scene->cells.n || scene->cells.v[cell].name == NULL || !scene->cells.v[cell].name[0])
+    return _("an unnamed cell");
+  return scene->cells.v[cell].name;
+}
+
+static const char *
+portal_kind (PlTeachingPanel *self, gint portal)
+{
+  PlScene *scene = pl_document_get_scene (self->doc);
+  if (scene == NULL || portal < 0 || (guint) portal >= scene->portals.n)
+    return "";
+  switch (scene->portals.v[portal].kind)
+    {
+    case PL_PORTAL_DOOR: return _("door");
+    case PL_PORTAL_WINDOW: return _("window");
+    case PL_PORTAL_STAIR: return _("stairs");
+    case PL_PORTAL_OPEN: default: return _("opening");
+    }
+}
+
+static double
+wedge_degrees (const PlWedge *w)
+{
+  return pl_wedge_angle (w) * 180 / G_PI;
+}
+
+/* The second line of a row. */
+static char *
+step_detail (PlTeachingPanel *self, guint i)
+{
+  const PlDvStep *s = step_at (self, i);
+  if (s->covered_by >= 0)
+    return g_strdup_printf (_("already seen through step %d: not expanded"), s->covered_by + 1);
+  if (s->portal < 0)
+    return g_strdup_printf (_("the eye's cell · %u accepted, %u rejected"), s->n_accepted, s->n_rejected);
+  return g_strdup_printf (_("through a %s · %.1f° · %u accepted, %u rejected"), portal_kind (self, s->portal),
+                          wedge_degrees (&s->wedge), s->n_accepted, s->n_rejected);
+}
+
+/* What the current step means, in a sentence or two. */
+static char *
+step_description (PlTeachingPanel *self, guint i)
+{
+  const PlDvStep *s = step_at (self, i);
+  const char *cell = cell_name (self, s->cell);
+  double deg = wedge_degrees (&s->wedge);
+  if (s->covered_by >= 0)
+    return g_strdup_printf (_("%s is reached again, but its wedge (%.1f°) lies inside the one step %d saw it with: "
+                              "nothing new can be visible here, so the recursion stops."),
+                            cell, deg, s->covered_by + 1);
+  if (s->portal < 0)
+    return g_strdup_printf (_("The eye is in %s. The view wedge is %.0f° wide: %u objects here meet it, %u do not. "
+                              "Every passable portal the wedge cuts is followed next."),
+                            cell, deg, s->n_accepted, s->n_rejected);
+  const char *from = s->parent >= 0 ? cell_name (self, step_at (self, (guint) s->parent)->cell) : "";
+  if (s->n_whole < s->n_accepted && pl_dv_trace_method (self->trace) == PL_CULL_DV_POLYGON)
+    return g_strdup_printf (_("Through the %s from %s into %s the wedge narrows to %.1f°. %u objects meet it "
+                              "(%u wholly inside; the others are tested triangle by triangle), %u do not."),
+                            portal_kind (self, s->portal), from, cell, deg, s->n_accepted, s->n_whole, s->n_rejected);
+  return g_strdup_printf (_("Through the %s from %s into %s the wedge narrows to %.1f°. %u objects meet it, "
+                            "%u do not."),
+                          portal_kind (self, s->portal), from, cell, deg, s->n_accepted, s->n_rejected);
+}
+
+/* ---- the tree ---- */
+
+static void
+build_children (PlTeachingPanel *self)
+{
+  guint n = pl_dv_trace_n_steps (self->trace);
+  g_free (self->child_start);
+  g_free (self->children);
+  g_free (self->roots);
+  self->child_start = g_new0 (guint, n + 1);
+  self->children = g_new (guint, MAX (n, 1u));
+  self->roots = g_new (guint, MAX (n, 1u));
+  self->n_roots = 0;
+  for (guint i = 0; i < n; i++)
+    {
+      gint p = step_at (self, i)->parent;
+      if (p >= 0 && (guint) p < n)
+        self->child_start[p + 1]++;
+      else
+        self->roots[self->n_roots++] = i;
+    }
+  for (guint i = 0; i < n; i++)
+    self->child_start[i + 1] += self->child_start[i];
+  g_autofree guint *fill = g_memdup2 (self->child_start, (n + 1) * sizeof (guint));
+  for (guint i = 0; i < n; i++)
+    {
+      gint p = step_at (self, i)->parent;
+      if (p >= 0 && (guint) p < n)
+        self->children[fill[p]++] = i;
+    }
+}
+
+static GListModel *
+create_children (gpointer item, gpointer data)
+{
+  PlTeachingPanel *self = data;
+  guint step = PL_TRACE_ROW (item)->step;
+  if (!self->captured || step >= pl_dv_trace_n_steps (self->trace) ||
+      self->child_start[step] == self->child_start[step + 1])
+    return NULL;
+  GListStore *store = g_list_store_new (PL_TYPE_TRACE_ROW);
+  for (guint k = self->child_start[step]; k < self->child_start[step + 1]; k++)
+    {
+      g_autoptr (PlTraceRow) row = trace_row_new (self->children[k]);
+      g_list_store_append (store, row);
+    }
+  return G_LIST_MODEL (store);
+}
+
+static void
+rebuild_tree (PlTeachingPanel *self)
+{
+  GListStore *roots = g_list_store_new (PL_TYPE_TRACE_ROW);
+  if (self->captured)
+    {
+      build_children (self);
+      for (guint k = 0; k < self->n_roots; k++)
+        {
+          g_autoptr (PlTraceRow) row = trace_row_new (self->roots[k]);
+          g_list_store_append (roots, row);
+        }
+    }
+  self->selecting = TRUE;
+  GtkTreeListModel *tree = gtk_tree_list_model_new (G_LIST_MODEL (roots), FALSE, TRUE, create_children, self, NULL);
+  gtk_single_selection_set_model (self->selection, G_LIST_MODEL (tree));
+  g_clear_object (&self->tree);
+  self->tree = tree;
+  self->selecting = FALSE;
+}
+
+/* The position of `step` in the flattened tree, expanding its ancestors
+ * when the user collapsed one. */
+static guint
+row_position (PlTeachingPanel *self, guint step)
+{
+  guint chain[512], n = 0;
+  for (gint s = (gint) step; s >= 0 && n < G_N_ELEMENTS (chain); s = step_at (self, (guint) s)->parent)
+    chain[n++] = (guint) s;
+  guint pos = GTK_INVALID_LIST_POSITION;
+  for (guint k = n; k-- > 0;)
+    {
+      pos = GTK_INVALID_LIST_POSITION;
+      guint items = g_list_model_get_n_items (G_LIST_MODEL (self->tree));
+      for (guint i = 0; i < items; i++)
+        {
+          g_autoptr (GtkTreeListRow) row = gtk_tree_list_model_get_row (self->tree, i);
+          g_autoptr (PlTraceRow) item = gtk_tree_list_row_get_item (row);
+          if (item->step == chain[k])
+            {
+              pos = i;
+              if (k > 0)
+                gtk_tree_list_row_set_expanded (row, TRUE);
+              break;
+            }
+        }
+      if (pos == GTK_INVALID_LIST_POSITION)
+        break;
+    }
+  return pos;
+}
+
+/* ---- state ---- */
+
+static void
+update_actions (PlTeachingPanel *self)
+{
+  if (self->window == NULL)
+    return;
+  guint n = self->captured ? pl_dv_trace_n_steps (self->trace) : 0;
+  const struct { const char *name; gboolean enabled; } states[] = {
+    { "trace-capture", self->doc && pl_document_get_scene (self->doc) != NULL },
+    { "trace-next", self->captured && self->step >= 0 && (guint) self->step + 1 < n },
+    { "trace-prev", self->captured && self->step > 0 },
+    { "trace-release", self->captured },
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (states); i++)
+    {
+      GAction *a = g_action_map_lookup_action (G_ACTION_MAP (self->window), states[i].name);
+      if (a)
+        g_simple_action_set_enabled (G_SIMPLE_ACTION (a), states[i].enabled);
+    }
+}
+
+static void
+show_step (PlTeachingPanel *self)
+{
+  guint n = self->captured ? pl_dv_trace_n_steps (self->trace) : 0;
+  g_clear_pointer (&self->description, g_free);
+  if (!self->captured || n == 0)
+    {
+      gtk_label_set_label (GTK_LABEL (self->position_label), "");
+      self->description = g_strdup (_("Capture a frame to step through how dynamic visibility finds what it draws: "
+                                      "from the eye's cell through one portal after another, the view wedge "
+                                      "narrowing at each."));
+    }
+  else
+    {
+      g_autofree char *pos = g_strdup_printf (_("Step %d of %u"), self->step + 1, n);
+      gtk_label_set_label (GTK_LABEL (self->position_label), pos);
+      self->description = step_description (self, (guint) self->step);
+      guint row = row_position (self, (guint) self->step);
+      if (row != GTK_INVALID_LIST_POSITION && gtk_single_selection_get_selected (self->selection) != row)
+        {
+          self->selecting = TRUE;
+          gtk_single_selection_set_selected (self->selection, row);
+          self->selecting = FALSE;
+          gtk_widget_activate_action (self->list, "list.scroll-to-item", "u", row);
+        }
+    }
+  gtk_label_set_label (GTK_LABEL (self->description_label), self->description);
+  if (self->plan)
+    pl_plan_view_show_trace (self->plan, self->captured ? self->trace : NULL, &self->view, &self->set,
+                             self->captured ? self->step : -1);
+  update_actions (self);
+}
+
+/* Runs DV with its trace on the recorded view. */
+static gboolean
+record (PlTeachingPanel *self)
+{
+  PlCuller *culler = self->doc ? pl_document_get_culler (self->doc) : NULL;
+  if (culler == NULL || !pl_culler_run (culler, self->method, &self->view, &self->set, self->trace) ||
+      pl_dv_trace_n_steps (self->trace) == 0)
+    return FALSE;
+  return TRUE;
+}
+
+gboolean
+pl_teaching_panel_capture (PlTeachingPanel *self)
+{
+  if (self->gl_view == NULL || self->doc == NULL || pl_document_get_scene (self->doc) == NULL)
+    return FALSE;
+  pl_gl_view_get_view (self->gl_view, &self->view);
+  self->captured = record (self);
+  self->step = self->captured ? 0 : -1;
+  rebuild_tree (self);
+  show_step (self);
+  return self->captured;
+}
+
+void
+pl_teaching_panel_release (PlTeachingPanel *self)
+{
+  self->captured = FALSE;
+  self->step = -1;
+  rebuild_tree (self);
+  show_step (self);
+}
+
+void
+pl_teaching_panel_set_step (PlTeachingPanel *self, guint step)
+{
+  if (!self->captured || step >= pl_dv_trace_n_steps (self->trace))
+    return;
+  self->step = (gint) step;
+  show_step (self);
+}
+
+gboolean
+pl_teaching_panel_next (PlTeachingPanel *self)
+{
+  if (!self->captured || self->step < 0 || (guint) self->step + 1 >= pl_dv_trace_n_steps (self->trace))
+    return FALSE;
+  pl_teaching_panel_set_step (self, (guint) self->step + 1);
+  return TRUE;
+}
+
+gboolean
+pl_teaching_panel_previous (PlTeachingPanel *self)
+{
+  if (!self->captured || self->step <= 0)
+    return FALSE;
+  pl_teaching_panel_set_step (self, (guint) self->step - 1);
+  return TRUE;
+}
+
+gint pl_teaching_panel_get_step (PlTeachingPanel *self) { return self->captured ? self->step : -1; }
+const PlDvTrace *pl_teaching_panel_get_trace (PlTeachingPanel *self) { return self->captured ? self->trace : NULL; }
+const char *pl_teaching_panel_get_description (PlTeachingPanel *self) { return self->description; }
+
+void
+pl_teaching_panel_set_method (PlTeachingPanel *self, const char *name)
+{
+  PlCullMethod m;
+  if (name == NULL || !pl_cull_method_from_name (name, &m))
+    return;
+  self->method = m == PL_CULL_DV_POLYGON ? PL_CULL_DV_POLYGON : PL_CULL_DV_OBJECT;
+}
+
+static void
+on_selected (GtkSingleSelection *selection, GParamSpec *pspec, gpointer data)
+{
+  PlTeachingPanel *self = data;
+  if (self->selecting)
+    return;
+  GtkTreeListRow *row = gtk_single_selection_get_selected_item (selection);
+  if (row == NULL)
+    return;
+  g_autoptr (PlTraceRow) item = gtk_tree_list_row_get_item (row);
+  if ((gint) item->step != self->step)
+    pl_teaching_panel_set_step (self, item->step);
+}
+
+/* ---- document ---- */
+
+/* An edit re-records the same frame, so the steps show its effect; a new
+ * scene ends the recording. */
+static void
+on_document_changed (PlDocument *doc, guint flags, gpointer changes, gpointer data)
+{
+  PlTeachingPanel *self = data;
+  if (!self->captured)
+    {
+      update_actions (self);
+      return;
+    }
+  if ((flags & PL_DOCUMENT_SCENE) || !(flags & (PL_DOCUMENT_MODEL | PL_DOCUMENT_OBJECTS | PL_DOCUMENT_DOORS)))
+    {
+      if (flags & PL_DOCUMENT_SCENE)
+        pl_teaching_panel_release (self);
+      return;
+    }
+  gint step = self->step;
+  self->captured = record (self);
+  self->step = self->captured ? MIN (step, (gint) pl_dv_trace_n_steps (self->trace) - 1) : -1;
+  rebuild_tree (self);
+  show_step (self);
+}
+
+void
+pl_teaching_panel_set_document (PlTeachingPanel *self, PlDocument *doc)
+{
+  if (self->doc == doc)
+    return;
+  if (self->doc)
+    g_signal_handlers_disconnect_by_data (self->doc, self);
+  g_set_object (&self->doc, doc);
+  if (doc)
+    g_signal_connect_object (doc, "changed", G_CALLBACK (on_document_changed), self, 0);
+  pl_teaching_panel_release (self);
+}
+
+void
+pl_teaching_panel_set_gl_view (PlTeachingPanel *self, PlGlView *gl_view)
+{
+  g_set_object (&self->gl_view, gl_view);
+}
+
+void
+pl_teaching_panel_set_plan_view (PlTeachingPanel *self, PlPlanView *plan)
+{
+  if (self->plan && self->plan != plan)
+    pl_plan_view_show_trace (self->plan, NULL, NULL, NULL, -1);
+  g_set_object (&self->plan, plan);
+  show_step (self);
+}
+
+/* ---- list rows ---- */
+
+static void
+setup_row (GtkSignalListItemFactory *factory, GtkListItem *item, gpointer data)
+{
+  GtkWidget *expander = gtk_tree_expander_new ();
+  GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 0);
+  GtkWidget *title = gtk_label_new ("");
+  GtkWidget *detail = gtk_label_new ("");
+  gtk_label_set_xalign (GTK_LABEL (title), 0);
+  gtk_label_set_xalign (GTK_LABEL (detail), 0);
+  gtk_label_set_ellipsize (GTK_LABEL (title), PANGO_ELLIPSIZE_END);
+  gtk_label_set_ellipsize (GTK_LABEL (detail), PANGO_ELLIPSIZE_END);
+  gtk_widget_add_css_class (detail, "dim-label");
+  gtk_widget_add_css_class (detail, "caption");
+  gtk_box_append (GTK_BOX (box), title);
+  gtk_box_append (GTK_BOX (box), detail);
+  gtk_tree_expander_set_child (GTK_TREE_EXPANDER (expander), box);
+  gtk_list_item_set_child (item, expander);
+}
+
+static void
+bind_row (GtkSignalListItemFactory *factory, GtkListItem *item, gpointer data)
+{
+  PlTeachingPanel *self = data;
+  GtkTreeExpander *expander = GTK_TREE_EXPANDER (gtk_list_item_get_child (item));
+  GtkTreeListRow *row = gtk_list_item_get_item (item);
+  gtk_tree_expander_set_list_row (expander, row);
+  PlTraceRow *r = gtk_tree_list_row_get_item (row);
+  GtkWidget *box = gtk_tree_expander_get_child (expander);
+  GtkWidget *title = gtk_widget_get_first_child (box), *detail = gtk_widget_get_last_child (box);
+  if (self->captured && r->step < pl_dv_trace_n_steps (self->trace))
+    {
+      g_autofree char *t = g_strdup_printf ("%u. %s", r->step + 1, cell_name (self, step_at (self, r->step)->cell));
+      g_autofree char *d = step_detail (self, r->step);
+      gtk_label_set_label (GTK_LABEL (title), t);
+      gtk_label_set_label (GTK_LABEL (detail), d);
+    }
+  g_object_unref (r);
+}
+
+/* ---- building ---- */
+
+static GtkWidget *
+button (const char *icon, const char *label, const char *action, const char *tooltip)
+{
+  GtkWidget *b = label ? gtk_button_new_with_mnemonic (label) : gtk_button_new_from_icon_name (icon);
+  gtk_actionable_set_action_name (GTK_ACTIONABLE (b), action);
+  gtk_widget_set_tooltip_text (b, tooltip);
+  if (label == NULL)
+    gtk_accessible_update_property (GTK_ACCESSIBLE (b), GTK_ACCESSIBLE_PROPERTY_LABEL, tooltip, -1);
+  return b;
+}
+
+static void
+build (PlTeachingPanel *self)
+{
+  GtkWidget *expander = gtk_expander_new (NULL);
+  GtkWidget *title = gtk_label_new (_("Teaching Mode"));
+  gtk_widget_add_css_class (title, "heading");
+  gtk_expander_set_label_widget (GTK_EXPANDER (expander), title);
+  gtk_widget_set_tooltip_text (expander, _("Step through one frame of dynamic visibility, portal by portal"));
+  gtk_widget_set_parent (expander, GTK_WIDGET (self));
+
+  GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 6);
+  gtk_widget_set_margin_top (box, 6);
+  gtk_expander_set_child (GTK_EXPANDER (expander), box);
+
+  GtkWidget *row = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
+  gtk_box_append (GTK_BOX (row), button (NULL, _("C_apture"), "win.trace-capture",
+                                         _("Record the current frame's dynamic visibility to step through it (Ctrl+T)")));
+  GtkWidget *nav = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
+  gtk_widget_add_css_class (nav, "linked");
+  gtk_box_append (GTK_BOX (nav), button ("go-previous-symbolic", NULL, "win.trace-prev", _("Previous step (Alt+Left)")));
+  gtk_box_append (GTK_BOX (nav), button ("go-next-symbolic", NULL, "win.trace-next", _("Next step (Alt+Right)")));
+  gtk_box_append (GTK_BOX (row), nav);
+  self->position_label = gtk_label_new ("");
+  gtk_widget_add_css_class (self->position_label, "dim-label");
+  gtk_widget_set_hexpand (self->position_label, TRUE);
+  gtk_label_set_xalign (GTK_LABEL (self->position_label), 0);
+  gtk_box_append (GTK_BOX (row), self->position_label);
+  gtk_box_append (GTK_BOX (row), button (NULL, _("_Done"), "win.trace-release", _("Show the live frame again")));
+  gtk_box_append (GTK_BOX (box), row);
+
+  self->description_label = gtk_label_new ("");
+  gtk_label_set_wrap (GTK_LABEL (self->description_label), TRUE);
+  gtk_label_set_xalign (GTK_LABEL (self->description_label), 0);
+  gtk_label_set_max_width_chars (GTK_LABEL (self->description_label), 40);
+  gtk_box_append (GTK_BOX (box), self->description_label);
+
+  self->selection = gtk_single_selection_new (NULL);
+  gtk_single_selection_set_autoselect (self->selection, FALSE);
+  gtk_single_selection_set_can_unselect (self->selection, TRUE);
+  g_signal_connect_object (self->selection, "notify::selected", G_CALLBACK (on_selected), self, 0);
+  GtkListItemFactory *factory = gtk_signal_list_item_factory_new ();
+  g_signal_connect (factory, "setup", G_CALLBACK (setup_row), self);
+  g_signal_connect (factory, "bind", G_CALLBACK (bind_row), self);
+  self->list = gtk_list_view_new (GTK_SELECTION_MODEL (g_object_ref (self->selection)), factory);
+  gtk_accessible_update_property (GTK_ACCESSIBLE (self->list), GTK_ACCESSIBLE_PROPERTY_LABEL,
+                                  _("Recursion steps"), -1);
+  GtkWidget *scroll = gtk_scrolled_window_new ();
+  gtk_scrolled_window_set_policy (GTK_SCROLLED_WINDOW (scroll), GTK_POLICY_NEVER, GTK_POLICY_AUTOMATIC);
+  gtk_scrolled_window_set_min_content_height (GTK_SCROLLED_WINDOW (scroll), 160);
+  gtk_scrolled_window_set_has_frame (GTK_SCROLLED_WINDOW (scroll), TRUE);
+  gtk_scrolled_window_set_child (GTK_SCROLLED_WINDOW (scroll), self->list);
+  gtk_box_append (GTK_BOX (box), scroll);
+}
+
+/* ---- actions ---- */
+
+static void
+capture_action (GSimpleAction *a, GVariant *p, gpointer data)
+{
+  PlTeachingPanel *self = data;
+  GtkWidget *expander = gtk_widget_get_first_child (GTK_WIDGET (self));
+  gtk_expander_set_expanded (GTK_EXPANDER (expander), TRUE);
+  pl_teaching_panel_capture (self);
+}
+
+static void next_action (GSimpleAction *a, GVariant *p, gpointer data) { pl_teaching_panel_next (data); }
+static void prev_action (GSimpleAction *a, GVariant *p, gpointer data) { pl_teaching_panel_previous (data); }
+static void release_action (GSimpleAction *a, GVariant *p, gpointer data) { pl_teaching_panel_release (data); }
+
+static const GActionEntry trace_entries[] = {
+  { "trace-capture", capture_action, NULL, NULL, NULL },
+  { "trace-next", next_action, NULL, NULL, NULL },
+  { "trace-prev", prev_action, NULL, NULL, NULL },
+  { "trace-release", release_action, NULL, NULL, NULL },
+};
+
+/* ---- object ---- */
+
+static void
+pl_teaching_panel_dispose (GObject *object)
+{
+  PlTeachingPanel *self = PL_TEACHING_PANEL (object);
+  if (self->window)
+    for (guint i = 0; i < G_N_ELEMENTS (trace_entries); i++)
+      g_action_map_remove_action (G_ACTION_MAP (self->window), trace_entries[i].name);
+  g_clear_weak_pointer (&self->window);
+  if (self->doc)
+    g_signal_handlers_disconnect_by_data (self->doc, self);
+  if (self->plan)
+    pl_plan_view_show_trace (self->plan, NULL, NULL, NULL, -1);
+  g_clear_object (&self->doc);
+  g_clear_object (&self->gl_view);
+  g_clear_object (&self->plan);
+  GtkWidget *child;
+  while ((child = gtk_widget_get_first_child (GTK_WIDGET (self))) != NULL)
+    gtk_widget_unparent (child);
+  g_clear_object (&self->tree);
+  g_clear_object (&self->selection);
+  G_OBJECT_CLASS (pl_teaching_panel_parent_class)->dispose (object);
+}
+
+static void
+pl_teaching_panel_finalize (GObject *object)
+{
+  PlTeachingPanel *self = PL_TEACHING_PANEL (object);
+  pl_visible_set_clear (&self->set);
+  pl_dv_trace_free (self->trace);
+  g_free (self->child_start);
+  g_free (self->children);
+  g_free (self->roots);
+  g_free (self->description);
+  G_OBJECT_CLASS (pl_teaching_panel_parent_class)->finalize (object);
+}
+
+static void
+pl_teaching_panel_class_init (PlTeachingPanelClass *klass)
+{
+  GObjectClass *object_class = G_OBJECT_CLASS (klass);
+  GtkWidgetClass *widget_class = GTK_WIDGET_CLASS (klass);
+  object_class->dispose = pl_teaching_panel_dispose;
+  object_class->finalize = pl_teaching_panel_finalize;
+  gtk_widget_class_set_layout_manager_type (widget_class, GTK_TYPE_BIN_LAYOUT);
+  gtk_widget_class_set_css_name (widget_class, "plteachingpanel");
+}
+
+static void
+pl_teaching_panel_init (PlTeachingPanel *self)
+{
+  self->trace = pl_dv_trace_new ();
+  self->method = PL_CULL_DV_OBJECT;
+  self->step = -1;
+  build (self);
+  rebuild_tree (self);
+  show_step (self);
+}
+
+GtkWidget *
+pl_teaching_panel_new (void)
+{
+  return g_object_new (PL_TYPE_TEACHING_PANEL, NULL);
+}
+
+static void
+on_method_notify (GObject *window, GParamSpec *pspec, gpointer data)
+{
+  g_autofree char *method = NULL;
+  g_object_get (window, "method", &method, NULL);
+  pl_teaching_panel_set_method (PL_TEACHING_PANEL (data), method);
+}
+
+PlTeachingPanel *
+pl_teaching_panel_attach (PlWindow *window, PlPlanView *plan)
+{
+  PlTeachingPanel *self = PL_TEACHING_PANEL (pl_teaching_panel_new ());
+  g_set_weak_pointer (&self->window, GTK_WINDOW (window));
+  g_action_map_add_action_entries (G_ACTION_MAP (window), trace_entries, G_N_ELEMENTS (trace_entries), self);
+  GtkEventController *shortcuts = gtk_shortcut_controller_new ();
+  gtk_shortcut_controller_set_scope (GTK_SHORTCUT_CONTROLLER (shortcuts), GTK_SHORTCUT_SCOPE_MANAGED);
+  const struct { const char *trigger, *action; } keys[] = {
+    { "<Control>t", "win.trace-capture" }, { "<Alt>Right", "win.trace-next" }, { "<Alt>Left", "win.trace-prev" },
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (keys); i++)
+    gtk_shortcut_controller_add_shortcut (GTK_SHORTCUT_CONTROLLER (shortcuts),
+                                          gtk_shortcut_new (gtk_shortcut_trigger_parse_string (keys[i].trigger),
+                                                            gtk_named_action_new (keys[i].action)));
+  gtk_widget_add_controller (GTK_WIDGET (self), shortcuts);
+  g_signal_connect_object (window, "notify::method", G_CALLBACK (on_method_notify), self, 0);
+  on_method_notify (G_OBJECT (window), NULL, self);
+  pl_teaching_panel_set_document (self, pl_window_get_document (window));
+  pl_teaching_panel_set_gl_view (self, pl_window_get_gl_view (window));
+  pl_teaching_panel_set_plan_view (self, plan);
+  GtkBox *slot = pl_window_get_slot (window, "teaching_slot");
+  gtk_box_append (slot, GTK_WIDGET (self));
+  gtk_widget_set_visible (GTK_WIDGET (slot), TRUE);
+  return self;
+}
