@@ -11,6 +11,11 @@ tool_sources += files('tool-verify.c', 'tool-bench.c')
 tool_sources += files('tool-stats.c')
 # renderer: verify --pixel (and bench) link it when it is built; it defines PL_HAVE_RENDER
 tool_deps = [portolan_dep] + (is_variable('portolan_render_dep') ? [portolan_render_dep] : [])
+# bench: the rendering benchmark needs the renderer, its charts the chart painter (cairo, linked below)
+if is_variable('portolan_render_dep')
+  tool_sources += files('tool-bench-render.c', 'tool-bench-report.c')
+  tool_sources += is_variable('portolan_draw_dep') ? files('tool-bench-charts.c') : []
+endif
 # plan: the plan painter (PL_HAVE_DRAW) when cairo is there
 if is_variable('portolan_draw_dep')
   tool_sources += files('tool-plan.c')

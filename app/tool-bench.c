@@ -3,6 +3,8 @@
  *
  *   bench SCENE --path FILE --no-render [--methods LIST] [--repeat N] [--json]
  *   bench --scaling [--sizes LIST] [--views N] [--json]
+ *   bench SCENE --path FILE [--frames N] [--size WxH] [--methods LIST] [--lighting hw|sw]
+ *         [--csv FILE] [--svg DIR] [--truth] [--json]      (rendering: tool-bench-render.c)
  *
  * The tour benchmark runs the path once per method to warm up, then `repeat`
  * times; each frame's cull time is the median over the repeats, and the
@@ -19,6 +21,7 @@
 #include <string.h>
 
 #include "tool-common.h"
+#include "tool-bench.h"
 #include "pl-cull.h"
 #include "pl-generate.h"
 #include "pl-model.h"
@@ -290,9 +293,10 @@ bench_scaling (const char *sizes, guint n_views, gboolean json)
 int
 tool_bench (int argc, char **argv)
 {
-  gboolean json = FALSE, no_render = FALSE, scaling = FALSE;
-  gint repeat = 5, views = 500;
+  gboolean json = FALSE, no_render = FALSE, scaling = FALSE, truth = FALSE;
+  gint repeat = 5, views = 500, frames = 0;
   g_autofree char *path_file = NULL, *methods = NULL, *sizes = NULL;
+  g_autofree char *size = NULL, *lighting = NULL, *csv_file = NULL, *svg_dir = NULL;
   GOptionEntry entries[] = {
     { "path", 0, 0, G_OPTION_ARG_FILENAME, &path_file, "Walkthrough path to follow", "FILE" },
     { "no-render", 0, 0, G_OPTION_ARG_NONE, &no_render, "Cull only, draw nothing", NULL },
@@ -302,9 +306,17 @@ tool_bench (int argc, char **argv)
     { "sizes", 0, 0, G_OPTION_ARG_STRING, &sizes, "Grid sizes in cells for --scaling (default 100,1000,10000)", "LIST" },
     { "views", 0, 0, G_OPTION_ARG_INT, &views, "Random views per grid for --scaling (default 500)", "N" },
     { "json", 0, 0, G_OPTION_ARG_NONE, &json, "Print the result as one JSON object", NULL },
+    /* rendering (tool-bench-render.c) */
+    { "frames", 0, 0, G_OPTION_ARG_INT, &frames, "Render N frames spread over the path (default: every frame)", "N" },
+    { "size", 0, 0, G_OPTION_ARG_STRING, &size, "Frame size (default 1280x1024)", "WxH" },
+    { "lighting", 0, 0, G_OPTION_ARG_STRING, &lighting, "Shader (hw, default) or software vertex (sw) lighting", "hw|sw" },
+    { "csv", 0, 0, G_OPTION_ARG_FILENAME, &csv_file, "Write one row per frame and method", "FILE" },
+    { "svg", 0, 0, G_OPTION_ARG_FILENAME, &svg_dir, "Write the charts (SVG and PNG) into DIR", "DIR" },
+    { "truth", 0, 0, G_OPTION_ARG_NONE, &truth, "Compare every frame with the pixel reference", NULL },
     { NULL }
   };
-  if (!tool_parse_options ("bench", "[SCENE]", "Culling benchmarks along a path, or on growing grids (--scaling).",
+  if (!tool_parse_options ("bench", "[SCENE]",
+                           "Rendering and culling benchmarks along a path, or culling on growing grids (--scaling).",
                            entries, &argc, &argv))
     return 2;
   if (repeat < 1 || views < 1)
@@ -321,7 +333,17 @@ tool_bench (int argc, char **argv)
     }
   if (!no_render)
     {
+#ifdef PL_HAVE_RENDER
+      BenchRenderArgs args = { argv[1], path_file, methods, size, lighting, csv_file, svg_dir, frames, truth, json };
+      return tool_bench_render (&args);
+#else
       g_printerr ("portolan-tool bench: rendering needs the renderer, which this build does not have; use --no-render\n");
+      return 2;
+#endif
+    }
+  if (frames != 0 || size || lighting || csv_file || svg_dir || truth)
+    {
+      g_printerr ("portolan-tool bench: --frames, --size, --lighting, --csv, --svg and --truth only apply when rendering\n");
       return 2;
     }
   return bench_tour (argv[1], path_file, methods, (guint) repeat, json);

@@ -11,7 +11,9 @@
  * an ARGB image of the given size, as the plan view's cairo node is drawn,
  * and reports the median, 95th percentile and maximum of the painter's time
  * (wall clock, and this thread's CPU time, which a busy machine does not
- * inflate) beside the cull (with its DV trace) that precedes each frame. */
+ * inflate) beside the cull (with its DV trace) that precedes each frame;
+ * and the CPU time of the way GTK draws the plan view's cairo node: the
+ * drawing recorded, then replayed into an image. */
 #define G_LOG_DOMAIN "portolan-tool"
 #include "config.h"
 
@@ -179,12 +181,13 @@ bench (PlanCtx *c, PlPlanPainter *p, const PlPath *path, const PlView *single, i
   g_autofree double *draw_ms = g_new (double, n);
   g_autofree double *cull_us = g_new (double, n);
   g_autofree double *cpu_ms = g_new (double, n);
+  g_autofree double *gtk_ms = g_new (double, n);
   cairo_surface_t *surface = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, w, h);
   PlPlanTransform t;
   fit (c, single->storey, w, h, &t);
-  /* One untimed draw: fonts and caches warm up once per process. */
+  /* Ten untimed draws: fonts, glyph and pixman caches warm up once per process. */
   for (int pass = 0; pass < 2; pass++)
-    for (guint i = 0; i < (pass ? n : 1u); i++)
+    for (guint i = 0; i < (pass ? n : MIN (n, 10u)); i++)
       {
         PlView view = *single;
         if (path)
@@ -201,15 +204,30 @@ bench (PlanCtx *c, PlPlanPainter *p, const PlPath *path, const PlView *single, i
         cairo_surface_flush (surface);
         guint64 t2 = tool_now_ns ();
         guint64 c2 = thread_cpu_ns ();
+        /* As the plan view's cairo node is drawn: recorded during the
+         * snapshot, replayed into an image when GTK renders the node. */
+        cairo_surface_t *rec = cairo_recording_surface_create (CAIRO_CONTENT_COLOR_ALPHA,
+                                                               &(cairo_rectangle_t) { 0, 0, w, h });
+        cr = cairo_create (rec);
+        pl_plan_painter_draw (p, cr, &t, &f);
+        cairo_destroy (cr);
+        cr = cairo_create (surface);
+        cairo_set_source_surface (cr, rec, 0, 0);
+        cairo_paint (cr);
+        cairo_destroy (cr);
+        cairo_surface_flush (surface);
+        cairo_surface_destroy (rec);
+        guint64 c3 = thread_cpu_ns ();
         if (pass)
           {
             cpu_ms[i] = (c2 - c1) / 1e6;
+            gtk_ms[i] = (c3 - c2) / 1e6;
             cull_us[i] = (t1 - t0) / 1e3;
             draw_ms[i] = (t2 - t1) / 1e6;
           }
       }
   cairo_surface_destroy (surface);
-  Spread d = spread (draw_ms, n), k = spread (cull_us, n), u = spread (cpu_ms, n);
+  Spread d = spread (draw_ms, n), k = spread (cull_us, n), u = spread (cpu_ms, n), g = spread (gtk_ms, n);
   const char *overlay = c->overlay == PL_PLAN_OVERLAY_PVS ? "pvs" : "dv";
   if (json)
     {
@@ -225,6 +243,9 @@ bench (PlanCtx *c, PlPlanPainter *p, const PlPath *path, const PlView *single, i
       cJSON_AddNumberToObject (o, "draw_cpu_median_ms", u.median);
       cJSON_AddNumberToObject (o, "draw_cpu_p95_ms", u.p95);
       cJSON_AddNumberToObject (o, "draw_cpu_max_ms", u.max);
+      cJSON_AddNumberToObject (o, "record_replay_cpu_median_ms", g.median);
+      cJSON_AddNumberToObject (o, "record_replay_cpu_p95_ms", g.p95);
+      cJSON_AddNumberToObject (o, "record_replay_cpu_max_ms", g.max);
       cJSON_AddNumberToObject (o, "cull_median_us", k.median);
       tool_print_json (o);
     }
@@ -233,6 +254,8 @@ bench (PlanCtx *c, PlPlanPainter *p, const PlPath *path, const PlView *single, i
       g_print ("%u frames at %d×%d, method %s, %s overlay\n", n, w, h, pl_cull_method_name (c->method), overlay);
       g_print ("  plan drawing, wall clock: median %.2f ms, 95%% %.2f ms, max %.2f ms\n", d.median, d.p95, d.max);
       g_print ("  plan drawing, thread CPU: median %.2f ms, 95%% %.2f ms, max %.2f ms\n", u.median, u.p95, u.max);
+      g_print ("  recorded, then replayed as GTK does, thread CPU: median %.2f ms, 95%% %.2f ms, max %.2f ms\n",
+               g.median, g.p95, g.max);
       g_print ("  cull and trace before it: median %.1f µs\n", k.median);
     }
   return 0;

@@ -21,7 +21,7 @@ core_sources += files('pl-wedge.c', 'pl-vfc.c', 'pl-dv.c', 'pl-dv-trace.c', 'pl-
 # pvs and references
 core_sources += files('pl-pvs.c', 'pl-pvs-stab.c', 'pl-reference.c', 'pl-reference-walls.c', 'pl-reference-sweep.c', 'pl-reference-check.c')
 # editing: undoable commands, gravity placement, cutting openings
-core_sources += files('pl-command.c', 'pl-placement.c', 'pl-edit-opening.c', 'pl-walk.c')
+core_sources += files('pl-command.c', 'pl-undo-stack.c', 'pl-placement.c', 'pl-edit-opening.c', 'pl-walk.c', 'pl-walk-pick.c')
 # statistics: per-frame records and their CSV (plan and statistics panels)
 core_sources += files('pl-stats-log.c')
 

@@ -4,48 +4,10 @@
 
 #include <string.h>
 
-#include "pl-command.h"
+#include "pl-command-private.h"
 #include "pl-catalog.h"
 
 G_DEFINE_QUARK (pl-command-error-quark, pl_command_error)
-
-typedef enum {
-  OP_POSES,
-  OP_ADD,
-  OP_DELETE,
-  OP_DOOR,
-  OP_TOPOLOGY,
-  OP_GROUP,
-} CommandOp;
-
-/* The primary fields of an object: everything derived is recomputed. */
-typedef struct {
-  guint  type, storey;
-  PlVec3 position;
-  double yaw;
-  PlVec3 scale;
-} ObjectPrimary;
-
-typedef struct {
-  PL_ARRAY (PlWall)    walls;
-  PL_ARRAY (PlOpening) openings;
-  PL_ARRAY (PlPortal)  portals;
-} Topology;
-
-struct _PlCommand {
-  CommandOp     op;
-  PlCommandKind kind;
-  guint         merge_key;
-  gint          subject;
-  gint          subject_type;
-  union {
-    struct { PlPoseArray before, after; } poses;
-    struct { ObjectPrimary prim; guint index; } object;   /* ADD: index once done */
-    struct { guint opening; gboolean open; } door;
-    struct { Topology before, after; } topo;
-    struct { PlCommand **children; guint n; } group;
-  } u;
-};
 
 /* ---- PlChanges ---- */
 
@@ -120,7 +82,7 @@ changes_merge (PlChanges *dst, const PlChanges *src)
 /* ---- constructors ---- */
 
 static PlCommand *
-command_new (CommandOp op, PlCommandKind kind)
+command_new (PlCommandOp op, PlCommandKind kind)
 {
   PlCommand *c = g_new0 (PlCommand, 1);
   c->op = op;
@@ -168,7 +130,7 @@ pl_command_new_set_poses (const PlScene *scene, PlCommandKind kind,
                            "every object is already in place");
       return NULL;
     }
-  PlCommand *c = command_new (OP_POSES, kind);
+  PlCommand *c = command_new (PL_OP_POSES, kind);
   for (guint i = 0; i < n; i++)
     {
       const PlObject *o = &scene->objects.v[poses[i].object];
@@ -191,8 +153,8 @@ pl_command_new_add_object (const PlScene *scene, guint type, guint storey,
                    "no furniture type %u or storey %u", type, storey);
       return NULL;
     }
-  PlCommand *c = command_new (OP_ADD, PL_COMMAND_ADD);
-  c->u.object.prim = (ObjectPrimary) { type, storey, position, yaw, scale };
+  PlCommand *c = command_new (PL_OP_ADD, PL_COMMAND_ADD);
+  c->u.object.prim = (PlObjectPrimary) { type, storey, position, yaw, scale };
   c->subject_type = (gint) type;
   return c;
 }
@@ -203,8 +165,8 @@ pl_command_new_delete_object (const PlScene *scene, guint object, GError **error
   if (!check_object (scene, object, error))
     return NULL;
   const PlObject *o = &scene->objects.v[object];
-  PlCommand *c = command_new (OP_DELETE, PL_COMMAND_DELETE);
-  c->u.object.prim = (ObjectPrimary) { o->type, o->storey, o->position, o->yaw, o->scale };
+  PlCommand *c = command_new (PL_OP_DELETE, PL_COMMAND_DELETE);
+  c->u.object.prim = (PlObjectPrimary) { o->type, o->storey, o->position, o->yaw, o->scale };
   c->u.object.index = object;
   c->subject = (gint) object;
   c->subject_type = (gint) o->type;
@@ -233,7 +195,7 @@ pl_command_new_set_door (const PlScene *scene, guint opening, gboolean open, GEr
                    "openings[%u]: the door is already %s", opening, open ? "open" : "closed");
       return NULL;
     }
-  PlCommand *c = command_new (OP_DOOR, PL_COMMAND_DOOR);
+  PlCommand *c = command_new (PL_OP_DOOR, PL_COMMAND_DOOR);
   c->u.door.opening = opening;
   c->u.door.open = !!open;
   c->subject = (gint) opening;
@@ -250,8 +212,8 @@ pl_command_new_topology (const PlScene *scene, PlCommandKind kind,
                          const PlOpening *openings, guint n_openings,
                          const PlPortal *portals, guint n_portals)
 {
-  PlCommand *c = command_new (OP_TOPOLOGY, kind);
-  Topology *b = &c->u.topo.before, *a = &c->u.topo.after;
+  PlCommand *c = command_new (PL_OP_TOPOLOGY, kind);
+  PlTopology *b = &c->u.topo.before, *a = &c->u.topo.after;
   COPY_INTO (b->walls, scene->walls.v, scene->walls.n);
   COPY_INTO (b->openings, scene->openings.v, scene->openings.n);
   COPY_INTO (b->portals, scene->portals.v, scene->portals.n);
@@ -267,7 +229,7 @@ pl_command_new_topology (const PlScene *scene, PlCommandKind kind,
 PlCommand *
 pl_command_new_group (PlCommandKind kind, PlCommand **children, guint n)
 {
-  PlCommand *c = command_new (OP_GROUP, kind);
+  PlCommand *c = command_new (PL_OP_GROUP, kind);
   c->u.group.children = g_memdup2 (children, n * sizeof (PlCommand *));
   c->u.group.n = n;
   /* The subject is the child that gives the group its kind (a delete whose
@@ -283,7 +245,7 @@ pl_command_new_group (PlCommandKind kind, PlCommand **children, guint n)
 }
 
 static void
-topology_clear (Topology *t)
+topology_clear (PlTopology *t)
 {
   PL_ARRAY_CLEAR (t->walls);
   PL_ARRAY_CLEAR (t->openings);
@@ -297,22 +259,22 @@ pl_command_free (PlCommand *c)
     return;
   switch (c->op)
     {
-    case OP_POSES:
+    case PL_OP_POSES:
       PL_ARRAY_CLEAR (c->u.poses.before);
       PL_ARRAY_CLEAR (c->u.poses.after);
       break;
-    case OP_TOPOLOGY:
+    case PL_OP_TOPOLOGY:
       topology_clear (&c->u.topo.before);
       topology_clear (&c->u.topo.after);
       break;
-    case OP_GROUP:
+    case PL_OP_GROUP:
       for (guint i = 0; i < c->u.group.n; i++)
         pl_command_free (c->u.group.children[i]);
       g_free (c->u.group.children);
       break;
-    case OP_ADD:
-    case OP_DELETE:
-    case OP_DOOR:
+    case PL_OP_ADD:
+    case PL_OP_DELETE:
+    case PL_OP_DOOR:
       break;
     }
   g_free (c);
@@ -343,7 +305,7 @@ apply_poses (PlScene *scene, const PlPoseArray *poses, PlChanges *changes)
  * shifting the ones above it up and renumbering the cell lists, so the scene
  * is exactly what it was before the removal. */
 static void
-scene_insert_object (PlScene *scene, guint index, const ObjectPrimary *prim)
+scene_insert_object (PlScene *scene, guint index, const PlObjectPrimary *prim)
 {
   PL_ARRAY_PUSH (scene->objects);
   memmove (&scene->objects.v[index + 1], &scene->objects.v[index],
@@ -368,7 +330,7 @@ scene_insert_object (PlScene *scene, guint index, const ObjectPrimary *prim)
 }
 
 static void
-topology_apply (PlScene *scene, const Topology *t)
+topology_apply (PlScene *scene, const PlTopology *t)
 {
   scene->walls.n = 0;
   scene->openings.n = 0;
@@ -385,37 +347,37 @@ command_run (PlCommand *c, PlScene *scene, gboolean undo, PlChanges *changes)
 {
   switch (c->op)
     {
-    case OP_POSES:
+    case PL_OP_POSES:
       apply_poses (scene, undo ? &c->u.poses.before : &c->u.poses.after, changes);
       break;
-    case OP_ADD:
+    case PL_OP_ADD:
       if (undo)
         pl_scene_remove_object (scene, c->u.object.index);
       else
         {
-          const ObjectPrimary *p = &c->u.object.prim;
+          const PlObjectPrimary *p = &c->u.object.prim;
           c->u.object.index = pl_scene_add_object (scene, p->type, p->storey, p->position, p->yaw, p->scale);
           pl_scene_update_object (scene, c->u.object.index);
           c->subject = (gint) c->u.object.index;
         }
       changes_add_flags (changes, PL_CHANGE_STRUCTURE);
       break;
-    case OP_DELETE:
+    case PL_OP_DELETE:
       if (undo)
         scene_insert_object (scene, c->u.object.index, &c->u.object.prim);
       else
         pl_scene_remove_object (scene, c->u.object.index);
       changes_add_flags (changes, PL_CHANGE_STRUCTURE);
       break;
-    case OP_DOOR:
+    case PL_OP_DOOR:
       pl_scene_set_door_open (scene, c->u.door.opening, undo ? !c->u.door.open : c->u.door.open);
       changes_add_opening (changes, c->u.door.opening);
       break;
-    case OP_TOPOLOGY:
+    case PL_OP_TOPOLOGY:
       topology_apply (scene, undo ? &c->u.topo.before : &c->u.topo.after);
       changes_add_flags (changes, PL_CHANGE_TOPOLOGY);
       break;
-    case OP_GROUP:
+    case PL_OP_GROUP:
       {
         PlChanges part = { 0 };
         for (guint i = 0; i < c->u.group.n; i++)
@@ -452,136 +414,4 @@ pl_command_undo (PlCommand *c, PlScene *scene, PlChanges *changes)
   if (changes)
     pl_changes_reset (changes);
   command_run (c, scene, TRUE, changes);
-}
-
-/* ---- the undo stack ---- */
-
-struct _PlUndoStack {
-  PL_ARRAY (PlCommand *) steps;
-  guint n_done;     /* steps[0..n_done) are done; the rest can be redone */
-  gint  clean;      /* n_done of the saved state, or -1 when it cannot come back */
-  guint limit;
-};
-
-PlUndoStack *
-pl_undo_stack_new (guint limit)
-{
-  PlUndoStack *s = g_new0 (PlUndoStack, 1);
-  s->limit = limit;
-  return s;
-}
-
-void
-pl_undo_stack_clear (PlUndoStack *s)
-{
-  for (guint i = 0; i < s->steps.n; i++)
-    pl_command_free (s->steps.v[i]);
-  s->steps.n = 0;
-  s->n_done = 0;
-  s->clean = 0;
-}
-
-void
-pl_undo_stack_free (PlUndoStack *s)
-{
-  if (s == NULL)
-    return;
-  pl_undo_stack_clear (s);
-  PL_ARRAY_CLEAR (s->steps);
-  g_free (s);
-}
-
-/* Two pose commands merge when they move the same objects in the same order. */
-static gboolean
-can_merge (const PlCommand *top, const PlCommand *c)
-{
-  if (c->merge_key == 0 || top->merge_key != c->merge_key || top->kind != c->kind ||
-      top->op != OP_POSES || c->op != OP_POSES || top->u.poses.after.n != c->u.poses.after.n)
-    return FALSE;
-  for (guint i = 0; i < c->u.poses.after.n; i++)
-    if (top->u.poses.after.v[i].object != c->u.poses.after.v[i].object)
-      return FALSE;
-  return TRUE;
-}
-
-void
-pl_undo_stack_push (PlUndoStack *s, PlScene *scene, PlCommand *c, PlChanges *changes)
-{
-  pl_command_do (c, scene, changes);
-
-  for (guint i = s->n_done; i < s->steps.n; i++)
-    pl_command_free (s->steps.v[i]);
-  s->steps.n = s->n_done;
-  if (s->clean > (gint) s->n_done)
-    s->clean = -1;
-
-  /* Merging into a step that is the saved state would lose that state. */
-  if (s->n_done > 0 && s->clean != (gint) s->n_done && can_merge (s->steps.v[s->n_done - 1], c))
-    {
-      PlCommand *top = s->steps.v[s->n_done - 1];
-      PlPoseArray tmp = top->u.poses.after;
-      top->u.poses.after = c->u.poses.after;
-      c->u.poses.after = tmp;
-      pl_command_free (c);
-      return;
-    }
-
-  PL_ARRAY_APPEND (s->steps, c);
-  s->n_done++;
-  if (s->limit > 0 && s->steps.n > s->limit)
-    {
-      pl_command_free (s->steps.v[0]);
-      memmove (&s->steps.v[0], &s->steps.v[1], (s->steps.n - 1) * sizeof (PlCommand *));
-      s->steps.n--;
-      s->n_done--;
-      s->clean = s->clean > 0 ? s->clean - 1 : -1;
-    }
-}
-
-gboolean
-pl_undo_stack_undo (PlUndoStack *s, PlScene *scene, PlChanges *changes)
-{
-  if (s->n_done == 0)
-    return FALSE;
-  s->n_done--;
-  pl_command_undo (s->steps.v[s->n_done], scene, changes);
-  return TRUE;
-}
-
-gboolean
-pl_undo_stack_redo (PlUndoStack *s, PlScene *scene, PlChanges *changes)
-{
-  if (s->n_done >= s->steps.n)
-    return FALSE;
-  pl_command_do (s->steps.v[s->n_done], scene, changes);
-  s->n_done++;
-  return TRUE;
-}
-
-gboolean pl_undo_stack_can_undo (const PlUndoStack *s) { return s->n_done > 0; }
-gboolean pl_undo_stack_can_redo (const PlUndoStack *s) { return s->n_done < s->steps.n; }
-guint pl_undo_stack_depth (const PlUndoStack *s) { return s->n_done; }
-
-const PlCommand *
-pl_undo_stack_peek_undo (const PlUndoStack *s)
-{
-  return s->n_done > 0 ? s->steps.v[s->n_done - 1] : NULL;
-}
-
-const PlCommand *
-pl_undo_stack_peek_redo (const PlUndoStack *s)
-{
-  return s->n_done < s->steps.n ? s->steps.v[s->n_done] : NULL;
-}
-
-void
-pl_undo_stack_mark_clean (PlUndoStack *s)
-{
-  s->clean = (gint) s->n_done;
-}
-
-gboolean
-pl_undo_stack_is_clean (const PlUndoStack *s)
-{
-  return s->clean == (gint) s->n_done;
 }

@@ -302,15 +302,18 @@ validate_cells (const PlScene *s, GError **error)
   return validate_overlaps (s, error);
 }
 
-/* Index of an edge of c containing both a and b, or -1. Exact. */
+/* Index of an edge of c containing both a and b within `tol` metres, or -1.
+ * Exact when tol is 0; the tolerance lets a door on an oblique wall, whose
+ * end points were computed along the wall and rounded, lie on the edge. */
 static int
-edge_containing (const PlCell *c, PlVec2 a, PlVec2 b)
+edge_containing (const PlCell *c, PlVec2 a, PlVec2 b, double tol)
 {
   guint n = c->polygon.n;
   for (guint k = 0; k < n; k++)
     {
       PlVec2 e0 = c->polygon.v[k], e1 = c->polygon.v[(k + 1) % n];
-      if (pl_point_on_segment (e0, e1, a) && pl_point_on_segment (e0, e1, b))
+      if ((pl_point_on_segment (e0, e1, a) || pl_point_segment_dist2 (e0, e1, a) <= tol * tol) &&
+          (pl_point_on_segment (e0, e1, b) || pl_point_segment_dist2 (e0, e1, b) <= tol * tol))
         return (int) k;
     }
   return -1;
@@ -404,7 +407,7 @@ validate_portal (const PlScene *s, guint i, double tol, const gint *opening_owne
   for (guint k = 0; k < 2; k++)
     {
       const PlCell *c = k == 0 ? c0 : c1;
-      if (edge_containing (c, po->a, po->b) >= 0)
+      if (edge_containing (c, po->a, po->b, tol) >= 0)
         continue;
       const char *end = !point_on_boundary (c, po->a) ? "a" : "b";
       return fail (error, PL_SCENE_ERROR_GEOMETRY,

@@ -6,10 +6,22 @@ gnome = import('gnome')
 i18n = import('i18n')
 fs = import('fs')
 
-# Where the project lives on the web: the AppStream homepage and the
-# screenshot under it. Set these when the project is published.
-homepage_url = 'https://example.org/portolan'
-screenshot_url = homepage_url / 'screenshots' / 'department.png'
+# Where the project lives on the web (meson option "homepage"): when set, the
+# metainfo names it and the screenshot under it; unset, it names neither
+# rather than an address that does not exist.
+homepage_url = get_option('homepage')
+web_entries = ''
+if homepage_url != ''
+  web_entries = '\n'.join([
+    '  <screenshots>',
+    '    <screenshot type="default">',
+    '      <caption>Walking through the department with dynamic visibility</caption>',
+    '      <image>' + homepage_url / 'screenshots' / 'department.png' + '</image>',
+    '    </screenshot>',
+    '  </screenshots>',
+    '  <url type="homepage">' + homepage_url + '</url>',
+  ]) + '\n'
+endif
 
 datadir = get_option('prefix') / get_option('datadir')
 pkgdatadir = datadir / 'portolan'
@@ -38,8 +50,7 @@ if gtk_dep.found()
 
   metainfo_conf = configuration_data()
   metainfo_conf.set('VERSION', meson.project_version())
-  metainfo_conf.set('HOMEPAGE_URL', homepage_url)
-  metainfo_conf.set('SCREENSHOT_URL', screenshot_url)
+  metainfo_conf.set('WEB_ENTRIES', web_entries)
   metainfo_in = configure_file(
     input: 'org.portolan.Portolan.metainfo.xml.in',
     output: 'org.portolan.Portolan.metainfo.xml.in',

@@ -26,6 +26,8 @@ core_tests += ['wedge', 'vfc', 'dv', 'stress']
 core_tests += ['pvs', 'reference', 'conservative']
 fuzz_cull = executable('fuzz-cull', 'fuzz/fuzz-cull.c', dependencies: [portolan_dep])
 test('fuzz-cull', fuzz_cull, env: test_env, suite: 'fuzz', timeout: 300)
+test('verify-department', portolan_tool, args: ['verify', meson.project_source_root() / 'resources' / 'scenes' / 'department.json', '--views', '500', '--json'], env: test_env, suite: 'cli', timeout: 300)
+test('bench-tour-smoke', portolan_tool, args: ['bench', meson.project_source_root() / 'resources' / 'scenes' / 'department.json', '--path', meson.project_source_root() / 'resources' / 'paths' / 'department-tour.json', '--no-render', '--repeat', '1', '--json'], env: test_env, suite: 'cli', timeout: 300)
 # editing tests: commands and undo, placement, cutting openings
 core_tests += ['command', 'placement', 'edit-opening', 'walk']
 # statistics log tests
@@ -78,5 +80,10 @@ if is_variable('portolan_ui_dep')
     ui_test_args += ['-DPL_HAVE_XTEST=1']
   endif
   test('ui', executable('test-ui', 'test-ui.c', dependencies: ui_test_deps, c_args: ui_test_args),
+       env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
+endif
+# ui plan tests: the plan view, statistics and teaching mode in the running application
+if is_variable('portolan_ui_dep')
+  test('ui-plan', executable('test-ui-plan', 'test-ui-plan.c', dependencies: ui_test_deps, c_args: ui_test_args),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif

@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* test-conservative.c: property tests. Over many random views (eye inside a
- * random cell, random yaw) every culler draws everything the exact 2D
- * reference sees (no false negative, objects and triangles), and DV never
- * draws an object that PVS+VFC culls. */
+/* test-conservative.c: property tests. Over 10,000 random views of the
+ * department and 10,000 of three generated grids (eye uniformly inside a
+ * random cell, random yaw; some eyes land inside a wall's thickness), every
+ * culler draws everything the exact 2D reference sees (no false negative,
+ * objects and triangles), DV never draws an object that PVS+VFC culls, and
+ * every cell DV enters is in the PVS of the eye's cell. */
 #define G_LOG_DOMAIN "test-conservative"
 #include "config.h"
 
@@ -74,6 +76,7 @@ run_views (const char *name, const PlScene *scene, guint n_views, guint32 seed, 
       pl_reference_random_view (scene, rand, &view);
       pl_reference_run (ref, &view, &truth);
       visible += truth.n_objects;
+      gboolean in_wall = eye_in_wall (scene, &view);
       for (guint m = 0; m < PL_CULL_N_METHODS; m++)
         {
           pl_culler_run (culler, m, &view, &sets[m], NULL);
@@ -81,7 +84,6 @@ run_views (const char *name, const PlScene *scene, guint n_views, guint32 seed, 
           pl_reference_check (ref, &truth, &sets[m], &ck);
           if (ck.fn_objects || ck.fn_triangles)
             {
-              gboolean in_wall = eye_in_wall (scene, &view);
               tally->fn_in_wall[m] += in_wall;
               tally->fn[m]++;
               if ((in_wall ? tally->fn_in_wall[m] : tally->fn[m] - tally->fn_in_wall[m]) <= 3)
@@ -94,13 +96,35 @@ run_views (const char *name, const PlScene *scene, guint n_views, guint32 seed, 
           PlCullMethod m = k ? PL_CULL_DV_POLYGON : PL_CULL_DV_OBJECT;
           PlReferenceCheck ck;
           pl_reference_check (ref, &truth, &sets[m], &ck);
-          for (guint o = 0; o < scene->objects.n; o++)
+          gboolean outside = FALSE;
+          for (guint o = 0; o < scene->objects.n && !outside; o++)
             if (pl_reference_set_draws_object (ref, &sets[m], o) && !pl_bitset_get (&sets[PL_CULL_PVS_VFC].objects, o))
               {
-                if (tally->containment++ < 3)
-                  report_view ("DV outside PVS+VFC", name, i, &view, m, (gint) o, -1);
-                break;
+                if (tally->containment < 3)
+                  report_view ("DV draws an object outside PVS+VFC", name, i, &view, m, (gint) o, -1);
+                outside = TRUE;
               }
+          /* Cells too: every cell DV enters is in the PVS of the eye's cells
+           * (checked where those are just the cells containing the eye: an
+           * eye inside a wall's thickness also starts in the cells beyond). */
+          guint eye_cells[8];
+          guint ne = in_wall ? 0 : pl_scene_locate (scene, view.storey, pl_vec2 (view.eye.x, view.eye.y), eye_cells, 8);
+          for (guint c = 0; c < scene->cells.n && !outside && ne > 0; c++)
+            {
+              if (!pl_bitset_get (&sets[m].cells, c))
+                continue;
+              gboolean in_pvs = FALSE;
+              for (guint k2 = 0; k2 < ne && !in_pvs; k2++)
+                in_pvs = pl_bitset_get (pl_pvs_cells (pvs, eye_cells[k2]), c);
+              if (!in_pvs)
+                {
+                  if (tally->containment < 3)
+                    g_test_message ("%s view %u: %s enters cell %u, outside the PVS of the eye's cell", name, i,
+                                    pl_cull_method_name (m), c);
+                  outside = TRUE;
+                }
+            }
+          tally->containment += outside;
         }
       tally->views++;
     }
@@ -120,7 +144,8 @@ assert_clean (const Tally *t)
       g_test_message ("%s: false negatives in %u of %u views (%u with the eye inside a wall's thickness)",
                       pl_cull_method_name (m), t->fn[m], t->views, t->fn_in_wall[m]);
   if (t->containment)
-    g_test_message ("DV drew objects PVS+VFC culled in %u of %u views", t->containment, t->views);
+    g_test_message ("DV drew objects or entered cells PVS+VFC culled in %u of %u (view, DV method) pairs",
+                    t->containment, t->views);
   for (guint m = 0; m < PL_CULL_N_METHODS; m++)
     g_assert_cmpuint (t->fn[m], ==, 0);
   g_assert_cmpuint (t->containment, ==, 0);

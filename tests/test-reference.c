@@ -6,9 +6,12 @@
 #include <math.h>
 
 #include "pl-reference.h"
+#include "pl-geom.h"
 #include "pl-model.h"
 #include "rooms-sample.h"
 #include "scene-sample.h"
+#include "pl-scene-io.h"
+#include "pl-generate.h"
 
 typedef struct {
   PlScene *scene;
@@ -185,6 +188,189 @@ test_door_toggle (void)
   fixture_clear (&f);
 }
 
+/* ---- an independent check of the sweep by ray casting ----
+ * Solids rebuilt here from the walls (openings cut, closed doors 4 cm slabs),
+ * rays cast through the wedge against all their edges: every cell a ray
+ * crosses for more than a millimetre before it stops must be in the
+ * reference's visible cells. Views with the eye inside a solid are skipped
+ * (there the reference sees through that solid, which a plain ray cast
+ * would not). Only the eye's storey is cast. */
+
+typedef struct { PlVec2 p[4]; } Solid;
+
+static void
+add_solid (GArray *solids, const PlWall *w, double u0, double u1, double v)
+{
+  PlVec2 d = pl_vec2_sub (w->b, w->a);
+  double len = sqrt (pl_vec2_dot (d, d));
+  d = pl_vec2_scale (d, 1 / len);
+  PlVec2 n = pl_vec2 (-d.y, d.x);
+  Solid s;
+  const double uu[4] = { u0, u1, u1, u0 }, vv[4] = { -v, -v, v, v };
+  for (int k = 0; k < 4; k++)
+    s.p[k] = pl_vec2_add (w->a, pl_vec2_add (pl_vec2_scale (d, uu[k]), pl_vec2_scale (n, vv[k])));
+  g_array_append_val (solids, s);
+}
+
+static GArray *
+build_solids (const PlScene *sc, guint storey)
+{
+  GArray *solids = g_array_new (FALSE, FALSE, sizeof (Solid));
+  for (guint i = 0; i < sc->walls.n; i++)
+    {
+      const PlWall *w = &sc->walls.v[i];
+      if (w->storey != storey)
+        continue;
+      double len = sqrt (pl_vec2_dot (pl_vec2_sub (w->b, w->a), pl_vec2_sub (w->b, w->a)));
+      /* Openings of this wall, in order of offset (insertion sort). */
+      guint ops[64], n = 0;
+      for (guint o = 0; o < sc->openings.n && n < 64; o++)
+        if (sc->openings.v[o].wall == i)
+          {
+            guint k = n++;
+            while (k > 0 && sc->openings.v[ops[k - 1]].offset > sc->openings.v[o].offset)
+              ops[k] = ops[k - 1], k--;
+            ops[k] = o;
+          }
+      double cur = 0;
+      for (guint k = 0; k < n; k++)
+        {
+          const PlOpening *op = &sc->openings.v[ops[k]];
+          double u0 = CLAMP (op->offset, cur, len), u1 = CLAMP (op->offset + op->width, u0, len);
+          if (u1 <= u0 || MIN (op->head, w->height) <= MAX (op->sill, 0))
+            continue;
+          if (u0 > cur)
+            add_solid (solids, w, cur, u0, w->thickness / 2);
+          if (op->kind == PL_OPENING_DOOR && !op->open)
+            add_solid (solids, w, u0, u1, MIN (0.02, w->thickness / 2));
+          cur = u1;
+        }
+      if (cur < len)
+        add_solid (solids, w, cur, len, w->thickness / 2);
+    }
+  return solids;
+}
+
+/* Distance along the unit ray from e in direction d to the first solid edge. */
+static double
+cast (GArray *solids, PlVec2 e, PlVec2 d)
+{
+  double best = G_MAXDOUBLE;
+  for (guint i = 0; i < solids->len; i++)
+    {
+      const Solid *s = &g_array_index (solids, Solid, i);
+      for (int k = 0; k < 4; k++)
+        {
+          PlVec2 a = s->p[k], w = pl_vec2_sub (s->p[(k + 1) % 4], a);
+          double den = pl_vec2_cross (d, w);
+          if (den == 0)
+            continue;
+          PlVec2 ea = pl_vec2_sub (a, e);
+          double t = pl_vec2_cross (ea, w) / den, u = pl_vec2_cross (ea, d) / den;
+          if (t > 0 && u >= 0 && u <= 1)
+            best = MIN (best, t);
+        }
+    }
+  return best;
+}
+
+static gboolean
+inside_solid (GArray *solids, PlVec2 e)
+{
+  for (guint i = 0; i < solids->len; i++)
+    if (pl_convex_contains (g_array_index (solids, Solid, i).p, 4, e) >= 0)
+      return TRUE;
+  return FALSE;
+}
+
+/* The parameter interval of the ray inside the convex CCW cell polygon. */
+static gboolean
+ray_in_cell (const PlCell *c, PlVec2 e, PlVec2 d, double *t0, double *t1)
+{
+  *t0 = 0, *t1 = G_MAXDOUBLE;
+  for (guint k = 0; k < c->polygon.n; k++)
+    {
+      PlVec2 a = c->polygon.v[k], w = pl_vec2_sub (c->polygon.v[(k + 1) % c->polygon.n], a);
+      /* Inside: cross (w, p - a) >= 0, p = e + t d. */
+      double s0 = pl_vec2_cross (w, pl_vec2_sub (e, a)), sd = pl_vec2_cross (w, d);
+      if (sd == 0)
+        {
+          if (s0 < 0)
+            return FALSE;
+          continue;
+        }
+      double t = -s0 / sd;
+      if (sd > 0)
+        *t0 = MAX (*t0, t);
+      else
+        *t1 = MIN (*t1, t);
+    }
+  return *t1 > *t0;
+}
+
+static void
+test_rays (void)
+{
+  const char *src = g_getenv ("PL_SOURCE_DIR");
+  g_autofree char *file = g_build_filename (src ? src : PL_SOURCE_DIR, "resources", "scenes", "department.json", NULL);
+  PlScene *scene = g_file_test (file, G_FILE_TEST_EXISTS) ? pl_scene_load (file, NULL, NULL) : NULL;
+  if (scene == NULL)
+    {
+      PlGenerateOptions opt = { .preset = "department", .seed = 1 };
+      scene = pl_generate (&opt, NULL, NULL);
+    }
+  if (scene == NULL)
+    {
+      g_test_skip ("no department scene");
+      return;
+    }
+  Fixture f;
+  fixture_init (&f, scene);
+  GArray *solids[2] = { build_solids (scene, 0), scene->storeys.n > 1 ? build_solids (scene, 1) : NULL };
+  GRand *rand = g_rand_new_with_seed (3);
+  guint checked = 0, crossings = 0;
+  for (guint i = 0; i < 300; i++)
+    {
+      PlView v;
+      pl_reference_random_view (scene, rand, &v);
+      GArray *so = solids[MIN (v.storey, 1u)];
+      PlVec2 e = pl_vec2 (v.eye.x, v.eye.y);
+      if (so == NULL || inside_solid (so, e))
+        continue;
+      pl_reference_run (f.ref, &v, &f.res);
+      checked++;
+      for (guint r = 0; r <= 600; r++)
+        {
+          /* Inside the horizontal fov, which the wedge contains. */
+          double a = v.yaw - v.fov / 2 + v.fov * r / 600;
+          PlVec2 d = pl_vec2 (cos (a), sin (a));
+          double hit = cast (so, e, d);
+          for (guint c = 0; c < scene->cells.n; c++)
+            {
+              const PlCell *cell = &scene->cells.v[c];
+              double t0, t1;
+              if (cell->storey != v.storey || !ray_in_cell (cell, e, d, &t0, &t1))
+                continue;
+              t1 = MIN (t1, hit);
+              if (t1 - t0 > 1e-3)
+                {
+                  crossings++;
+                  if (!pl_bitset_get (&f.res.cells, c))
+                    g_error ("view %u ray %u: the ray crosses cell %u over [%g, %g] but the reference does not see it",
+                             i, r, c, t0, t1);
+                }
+            }
+        }
+    }
+  g_assert_cmpuint (checked, >, 200);
+  g_assert_cmpuint (crossings, >, checked * 600);
+  g_rand_free (rand);
+  for (guint k = 0; k < 2; k++)
+    if (solids[k])
+      g_array_unref (solids[k]);
+  fixture_clear (&f);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -195,5 +381,6 @@ main (int argc, char **argv)
   g_test_add_func ("/reference/far-from-origin", test_far_from_origin);
   g_test_add_func ("/reference/stair", test_stair);
   g_test_add_func ("/reference/door-toggle", test_door_toggle);
+  g_test_add_func ("/reference/rays", test_rays);
   return g_test_run ();
 }

@@ -5,9 +5,13 @@ ui_sources = files(
   'pl-application.c',
   'pl-catalog-panel.c',
   'pl-document.c',
+  'pl-document-pvs.c',
+  'pl-document-recovery.c',
   'pl-gl-view.c',
+  'pl-gl-view-input.c',
   'pl-preferences.c',
   'pl-window.c',
+  'pl-window-dialogs.c',
   'pl-window-edit.c',
   'pl-window-files.c',
 )

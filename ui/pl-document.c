@@ -1,45 +1,15 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
+/* pl-document.c: the document object, its scene and model, files and edits.
+ * The PVS worker is in pl-document-pvs.c, autosave in pl-document-recovery.c. */
 #define G_LOG_DOMAIN "pl-document"
 #include "config.h"
 
-#include <errno.h>
 #include <string.h>
 
 #include <glib/gi18n.h>
-#include <glib/gstdio.h>
 
-#include "pl-document.h"
-#include "pl-catalog.h"
+#include "pl-document-private.h"
 #include "pl-scene-io.h"
-
-struct _PlDocument {
-  GObject      parent_instance;
-
-  PlCatalog   *catalog;
-  PlScene     *scene;
-  PlModel     *model;
-  PlCuller    *culler;
-  PlPath      *tour;          /* from a path file beside the scene; NULL when the scene has its own */
-  PlUndoStack *stack;
-  PlChanges    changes;
-  GFile       *file;
-  char        *title;
-  gboolean     base_dirty;    /* recovered: unsaved whatever the undo stack says */
-  gboolean     dirty;
-  guint        generation;
-  gint         selected;
-
-  PlPvs       *pvs;
-  guint64      edit_serial;   /* edits so far (undo and redo count) */
-  guint64      pvs_serial;    /* edit_serial the PVS was computed at */
-  guint        pvs_job;       /* id of the running job, 0 when none */
-  guint        pvs_jobs;      /* ids handed out */
-  GCancellable *pvs_cancel;
-  double       pvs_progress;
-
-  guint        autosave_interval;
-  guint        autosave_source;
-};
 
 G_DEFINE_FINAL_TYPE (PlDocument, pl_document, G_TYPE_OBJECT)
 
@@ -157,8 +127,8 @@ pl_document_new (void)
   return g_object_new (PL_TYPE_DOCUMENT, NULL);
 }
 
-static void
-emit_changed (PlDocument *doc, PlDocumentChange flags, const PlChanges *changes)
+void
+_pl_document_emit_changed (PlDocument *doc, PlDocumentChange flags, const PlChanges *changes)
 {
   g_signal_emit (doc, signals[SIGNAL_CHANGED], 0, (guint) flags, (gpointer) changes);
 }
@@ -196,8 +166,8 @@ set_title (PlDocument *doc)
 
 /* The PVS is handed to the culler only while its bitsets match the scene:
  * once objects are added or removed it no longer describes them. */
-static void
-sync_culler_pvs (PlDocument *doc)
+void
+_pl_document_sync_culler_pvs (PlDocument *doc)
 {
   gboolean fits = doc->pvs != NULL && doc->scene != NULL && doc->scene->cells.n > 0 &&
                   pl_pvs_cells (doc->pvs, 0)->n_bits == doc->scene->cells.n &&
@@ -217,114 +187,7 @@ rebuild_model (PlDocument *doc)
   doc->model = model;
   doc->culler = culler;
   doc->generation++;
-  sync_culler_pvs (doc);
-}
-
-static char *
-recovery_dir (void)
-{
-  return g_build_filename (g_get_user_state_dir (), "portolan", NULL);
-}
-
-char *
-pl_document_recovery_path (void)
-{
-  g_autofree char *dir = recovery_dir ();
-  return g_build_filename (dir, "recovery.json", NULL);
-}
-
-static char *
-recovery_info_path (void)
-{
-  g_autofree char *dir = recovery_dir ();
-  return g_build_filename (dir, "recovery.ini", NULL);
-}
-
-void
-pl_document_discard_recovery (void)
-{
-  g_autofree char *path = pl_document_recovery_path ();
-  g_autofree char *info = recovery_info_path ();
-  g_unlink (path);
-  g_unlink (info);
-}
-
-static gboolean
-autosave_cb (gpointer data)
-{
-  PlDocument *doc = data;
-  g_autoptr (GError) error = NULL;
-  doc->autosave_source = 0;
-  if (!doc->dirty)
-    pl_document_discard_recovery ();
-  else if (!pl_document_autosave_now (doc, &error))
-    g_warning ("Could not write the recovery file: %s", error->message);
-  return G_SOURCE_REMOVE;
-}
-
-static void
-schedule_autosave (PlDocument *doc)
-{
-  if (doc->autosave_interval == 0 || doc->autosave_source != 0)
-    return;
-  doc->autosave_source = g_timeout_add_seconds (doc->autosave_interval, autosave_cb, doc);
-  g_source_set_name_by_id (doc->autosave_source, "[portolan] autosave");
-}
-
-void
-pl_document_set_autosave_interval (PlDocument *doc, guint seconds)
-{
-  doc->autosave_interval = seconds;
-  g_clear_handle_id (&doc->autosave_source, g_source_remove);
-  if (doc->dirty)
-    schedule_autosave (doc);
-}
-
-gboolean
-pl_document_autosave_now (PlDocument *doc, GError **error)
-{
-  g_return_val_if_fail (doc->scene != NULL, FALSE);
-  g_autofree char *dir = recovery_dir ();
-  if (g_mkdir_with_parents (dir, 0700) != 0)
-    {
-      int errsv = errno;
-      g_set_error (error, G_IO_ERROR, g_io_error_from_errno (errsv), "%s: %s", dir, g_strerror (errsv));
-      return FALSE;
-    }
-  gsize len;
-  g_autofree char *data = pl_scene_to_data (doc->scene, &len);
-  g_autofree char *path = pl_document_recovery_path ();
-  if (!pl_file_write_atomic (path, data, len, error))
-    return FALSE;
-
-  g_autoptr (GKeyFile) kf = g_key_file_new ();
-  g_autofree char *uri = doc->file ? g_file_get_uri (doc->file) : g_strdup ("");
-  g_key_file_set_string (kf, "recovery", "file", uri);
-  g_key_file_set_int64 (kf, "recovery", "saved", g_get_real_time () / G_USEC_PER_SEC);
-  gsize info_len;
-  g_autofree char *info = g_key_file_to_data (kf, &info_len, NULL);
-  g_autofree char *info_path = recovery_info_path ();
-  return pl_file_write_atomic (info_path, info, info_len, error);
-}
-
-gboolean
-pl_document_find_recovery (char **data, gsize *len, GFile **original, gint64 *saved_at)
-{
-  g_autofree char *path = pl_document_recovery_path ();
-  g_autofree char *info_path = recovery_info_path ();
-  if (!g_file_get_contents (path, data, len, NULL))
-    return FALSE;
-  *original = NULL;
-  *saved_at = 0;
-  g_autoptr (GKeyFile) kf = g_key_file_new ();
-  if (g_key_file_load_from_file (kf, info_path, G_KEY_FILE_NONE, NULL))
-    {
-      g_autofree char *uri = g_key_file_get_string (kf, "recovery", "file", NULL);
-      if (uri != NULL && uri[0] != '\0')
-        *original = g_file_new_for_uri (uri);
-      *saved_at = g_key_file_get_int64 (kf, "recovery", "saved", NULL);
-    }
-  return TRUE;
+  _pl_document_sync_culler_pvs (doc);
 }
 
 /* ---- loading and saving ---- */
@@ -386,10 +249,10 @@ replace_scene (PlDocument *doc, PlScene *scene, GFile *file, gboolean dirty)
   update_dirty (doc);
   g_clear_handle_id (&doc->autosave_source, g_source_remove);
   if (dirty)
-    schedule_autosave (doc);
+    _pl_document_schedule_autosave (doc);
 
   /* Views drop every pointer into the old scene during the emission. */
-  emit_changed (doc, PL_DOCUMENT_SCENE | PL_DOCUMENT_MODEL | PL_DOCUMENT_PVS, NULL);
+  _pl_document_emit_changed (doc, PL_DOCUMENT_SCENE | PL_DOCUMENT_MODEL | PL_DOCUMENT_PVS, NULL);
   g_object_notify_by_pspec (G_OBJECT (doc), props[PROP_SELECTED]);
   pl_culler_free (old_culler);
   pl_model_free (old_model);
@@ -524,7 +387,7 @@ after_edit (PlDocument *doc, const PlCommand *command, gboolean undone)
       rebuild_model (doc);
       flags |= PL_DOCUMENT_MODEL;
       /* The old model outlives the emission: views compare generations. */
-      emit_changed (doc, flags, ch);
+      _pl_document_emit_changed (doc, flags, ch);
       pl_culler_free (old_culler);
       pl_model_free (old_model);
     }
@@ -538,7 +401,7 @@ after_edit (PlDocument *doc, const PlCommand *command, gboolean undone)
         flags |= PL_DOCUMENT_OBJECTS;
       if (ch->flags & PL_CHANGE_DOORS)
         flags |= PL_DOCUMENT_DOORS;
-      emit_changed (doc, flags, ch);
+      _pl_document_emit_changed (doc, flags, ch);
     }
 
   gint subject = pl_command_get_subject (command);
@@ -564,7 +427,7 @@ after_edit (PlDocument *doc, const PlCommand *command, gboolean undone)
   doc->edit_serial++;
   update_dirty (doc);
   if (doc->dirty)
-    schedule_autosave (doc);
+    _pl_document_schedule_autosave (doc);
 }
 
 void
@@ -596,133 +459,4 @@ pl_document_redo (PlDocument *doc)
   pl_undo_stack_redo (doc->stack, doc->scene, &doc->changes);
   after_edit (doc, c, FALSE);
   return TRUE;
-}
-
-/* ---- the PVS on a worker thread ---- */
-
-typedef struct {
-  PlDocument *doc;        /* weak: progress idles check the job id */
-  PlScene    *scene;      /* a private copy */
-  guint       id;
-  guint64     serial;
-  gint        posted;     /* last progress posted, in per mille (atomic) */
-} PvsJob;
-
-static void
-pvs_job_free (gpointer data)
-{
-  PvsJob *job = data;
-  pl_scene_free (job->scene);
-  g_free (job);
-}
-
-typedef struct {
-  GWeakRef doc;
-  guint    id;
-  double   fraction;
-} PvsProgress;
-
-static gboolean
-pvs_progress_idle (gpointer data)
-{
-  PvsProgress *p = data;
-  g_autoptr (PlDocument) doc = g_weak_ref_get (&p->doc);
-  if (doc != NULL && doc->pvs_job == p->id && p->fraction > doc->pvs_progress)
-    {
-      doc->pvs_progress = p->fraction;
-      emit_changed (doc, PL_DOCUMENT_PVS, NULL);
-    }
-  g_weak_ref_clear (&p->doc);
-  g_free (p);
-  return G_SOURCE_REMOVE;
-}
-
-/* Called on the worker thread: posts at most one update per 1%. */
-static void
-pvs_progress_cb (double fraction, gpointer data)
-{
-  PvsJob *job = data;
-  gint pm = (gint) (CLAMP (fraction, 0.0, 1.0) * 1000);
-  gint old = g_atomic_int_get (&job->posted);
-  if (pm < old + 10 || !g_atomic_int_compare_and_exchange (&job->posted, old, pm))
-    return;
-  PvsProgress *p = g_new0 (PvsProgress, 1);
-  g_weak_ref_init (&p->doc, job->doc);
-  p->id = job->id;
-  p->fraction = pm / 1000.0;
-  g_idle_add_full (G_PRIORITY_DEFAULT, pvs_progress_idle, p, NULL);
-}
-
-static void
-pvs_thread (GTask *task, gpointer source, gpointer task_data, GCancellable *cancellable)
-{
-  PvsJob *job = task_data;
-  GError *error = NULL;
-  PlPvs *pvs = pl_pvs_compute (job->scene, pvs_progress_cb, job, cancellable, &error);
-  if (pvs == NULL)
-    g_task_return_error (task, error);
-  else
-    g_task_return_pointer (task, pvs, (GDestroyNotify) pl_pvs_free);
-}
-
-static void
-pvs_done (GObject *source, GAsyncResult *result, gpointer user_data)
-{
-  PlDocument *doc = PL_DOCUMENT (source);
-  PvsJob *job = g_task_get_task_data (G_TASK (result));
-  g_autoptr (GError) error = NULL;
-  PlPvs *pvs = g_task_propagate_pointer (G_TASK (result), &error);
-  if (job->id != doc->pvs_job)
-    {
-      /* Cancelled, or the scene was replaced meanwhile. */
-      g_clear_pointer (&pvs, pl_pvs_free);
-      return;
-    }
-  doc->pvs_job = 0;
-  g_clear_object (&doc->pvs_cancel);
-  if (pvs != NULL)
-    {
-      g_clear_pointer (&doc->pvs, pl_pvs_free);
-      doc->pvs = pvs;
-      doc->pvs_serial = job->serial;
-      sync_culler_pvs (doc);
-    }
-  else if (!g_error_matches (error, G_IO_ERROR, G_IO_ERROR_CANCELLED))
-    g_warning ("Computing the PVS failed: %s", error->message);
-  emit_changed (doc, PL_DOCUMENT_PVS, NULL);
-}
-
-void
-pl_document_compute_pvs (PlDocument *doc)
-{
-  if (doc->scene == NULL || doc->pvs_job != 0)
-    return;
-  PvsJob *job = g_new0 (PvsJob, 1);
-  job->doc = doc;
-  job->scene = pl_scene_copy (doc->scene);
-  job->id = ++doc->pvs_jobs;
-  job->serial = doc->edit_serial;
-  doc->pvs_job = job->id;
-  doc->pvs_progress = 0;
-  doc->pvs_cancel = g_cancellable_new ();
-
-  g_autoptr (GTask) task = g_task_new (doc, doc->pvs_cancel, pvs_done, NULL);
-  g_task_set_source_tag (task, pl_document_compute_pvs);
-  g_task_set_name (task, "[portolan] pvs");
-  g_task_set_task_data (task, job, pvs_job_free);
-  g_task_set_return_on_cancel (task, FALSE);
-  g_task_run_in_thread (task, pvs_thread);
-  emit_changed (doc, PL_DOCUMENT_PVS, NULL);
-}
-
-void
-pl_document_cancel_pvs (PlDocument *doc)
-{
-  if (doc->pvs_job == 0)
-    return;
-  g_cancellable_cancel (doc->pvs_cancel);
-  g_clear_object (&doc->pvs_cancel);
-  doc->pvs_job = 0;
-  doc->pvs_progress = 0;
-  emit_changed (doc, PL_DOCUMENT_PVS, NULL);
 }

@@ -21,7 +21,8 @@ G_BEGIN_DECLS
 #define PL_TYPE_GL_VIEW (pl_gl_view_get_type ())
 G_DECLARE_FINAL_TYPE (PlGlView, pl_gl_view, PL, GL_VIEW, GtkGLArea)
 
-/* What one rendered frame did; handed to "frame" handlers. */
+/* What one rendered frame did; handed to "frame" handlers (emitted just
+ * after the paint, once per rendered frame, in order). */
 typedef struct {
   PlCullMethod  method;
   PlCullStats   cull;         /* the culler's statistics (triangles_drawn filled) */

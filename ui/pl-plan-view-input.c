@@ -125,6 +125,9 @@ on_primary_end (GtkGestureDrag *gesture, double dx, double dy, gpointer data)
   PlPlanView *self = data;
   PlScene *scene = _pl_plan_view_scene (self);
   PlanDragMode mode = self->drag_mode;
+  /* The release may come before the last motion was seen. */
+  if (mode == PLAN_DRAG_PAN || mode == PLAN_DRAG_OBJECT)
+    on_primary_update (gesture, dx, dy, self);
   self->drag_mode = PLAN_DRAG_NONE;
   self->drag_object = -1;
   if (mode != PLAN_DRAG_CLICK || scene == NULL)
@@ -271,6 +274,7 @@ _pl_plan_view_init_input (PlPlanView *self)
   gtk_gesture_single_set_button (GTK_GESTURE_SINGLE (middle), GDK_BUTTON_MIDDLE);
   g_signal_connect (middle, "drag-begin", G_CALLBACK (on_middle_begin), self);
   g_signal_connect (middle, "drag-update", G_CALLBACK (on_middle_update), self);
+  g_signal_connect (middle, "drag-end", G_CALLBACK (on_middle_update), self);
   gtk_widget_add_controller (widget, GTK_EVENT_CONTROLLER (middle));
 
   GtkGesture *zoom = gtk_gesture_zoom_new ();

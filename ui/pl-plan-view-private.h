@@ -24,6 +24,7 @@ struct _PlPlanView {
 
   PlPlanTransform t;
   gboolean        fitted;          /* fitted to the current scene once it had a size */
+  gboolean        auto_fit;        /* refit on resize: the user has not panned or zoomed since */
   PlCullMethod    method;
   PlPlanOverlay   overlay;
   char           *tool;
@@ -56,6 +57,7 @@ struct _PlPlanView {
   GtkWidget      *storey_dropdown;
   GtkStringList  *storey_names;
   gboolean        filling_storeys;
+  guint           sync_source;     /* idle bringing the controls up to date */
   GtkWidget      *legend_pvs;      /* the "In the PVS only" entry */
   GtkWidget      *legend_wedge;
   GtkWidget      *legend_frustum;

@@ -127,10 +127,12 @@ sync_size (PlPlanView *self)
 {
   double w = MAX (gtk_widget_get_width (GTK_WIDGET (self)), 1);
   double h = MAX (gtk_widget_get_height (GTK_WIDGET (self)), 1);
-  if (w != self->t.width || h != self->t.height)
+  gboolean resized = w != self->t.width || h != self->t.height;
+  if (resized)
     pl_plan_transform_resize (&self->t, w, h);
+  /* Until the user pans or zooms, the plan keeps fitting the view. */
   PlScene *scene = _pl_plan_view_scene (self);
-  if (!self->fitted && scene != NULL && w > 1 && h > 1)
+  if ((!self->fitted || (resized && self->auto_fit)) && scene != NULL && w > 1 && h > 1)
     pl_plan_view_fit (self);
 }
 
@@ -158,6 +160,7 @@ pl_plan_view_fit (PlPlanView *self)
   self->t.scale = band.scale;
   self->t.center = pl_vec2 (c.x, c.y + (band_cy - h / 2) / band.scale);
   self->fitted = w > 1;
+  self->auto_fit = TRUE;
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
@@ -172,6 +175,7 @@ void
 _pl_plan_view_zoom_at (PlPlanView *self, double x, double y, double factor)
 {
   sync_size (self);
+  self->auto_fit = FALSE;
   pl_plan_transform_zoom_at (&self->t, pl_vec2 (x, y), factor);
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
@@ -179,6 +183,7 @@ _pl_plan_view_zoom_at (PlPlanView *self, double x, double y, double factor)
 void
 _pl_plan_view_pan (PlPlanView *self, double dx, double dy)
 {
+  self->auto_fit = FALSE;
   pl_plan_transform_pan (&self->t, dx, dy);
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
@@ -191,6 +196,29 @@ update_legend (PlPlanView *self)
   gtk_widget_set_visible (self->legend_pvs, self->have_pvs);
   gtk_widget_set_visible (self->legend_wedge, self->overlay == PL_PLAN_OVERLAY_DV);
   gtk_widget_set_visible (self->legend_frustum, self->overlay == PL_PLAN_OVERLAY_PVS);
+}
+
+static gboolean
+sync_controls (gpointer data)
+{
+  PlPlanView *self = data;
+  self->sync_source = 0;
+  update_legend (self);
+  if (gtk_drop_down_get_selected (GTK_DROP_DOWN (self->storey_dropdown)) != self->storey)
+    {
+      self->filling_storeys = TRUE;
+      gtk_drop_down_set_selected (GTK_DROP_DOWN (self->storey_dropdown), self->storey);
+      self->filling_storeys = FALSE;
+      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_STOREY]);
+    }
+  return G_SOURCE_REMOVE;
+}
+
+static void
+schedule_sync_controls (PlPlanView *self)
+{
+  if (self->sync_source == 0)
+    self->sync_source = g_idle_add_full (G_PRIORITY_HIGH_IDLE, sync_controls, self, NULL);
 }
 
 /* The culler's set for the 3D view's camera, DV's trace (from dv-object
@@ -218,14 +246,21 @@ ensure_results (PlPlanView *self)
     self->have_pvs = pl_plan_pvs_of_view (pl_document_get_pvs (self->doc), scene, &self->view, &self->pvs_cells,
                                           &self->pvs_objects);
 
-  /* The plan follows the viewer up and down the stairs. */
+  /* The plan follows the viewer up and down the stairs. This may run while
+   * the view is drawn, when widgets must not change: the storey is taken
+   * now, the controls catch up from an idle. */
   if (self->have_view && (gint) self->view.storey != self->viewer_storey)
     {
       self->viewer_storey = (gint) self->view.storey;
-      pl_plan_view_set_storey (self, self->view.storey);
+      PlScene *s = _pl_plan_view_scene (self);
+      if (self->view.storey < s->storeys.n && self->view.storey != self->storey)
+        {
+          self->storey = self->view.storey;
+          schedule_sync_controls (self);
+        }
     }
   if (had_pvs != self->have_pvs)
-    update_legend (self);
+    schedule_sync_controls (self);
 }
 
 static void
@@ -294,7 +329,15 @@ pl_plan_view_show_trace (PlPlanView *self, const PlDvTrace *trace, const PlView 
   self->shown_step = trace ? step : -1;
   if (trace && camera)
     self->shown_view = *camera;
-  if (trace && camera && camera->storey != self->storey)
+  /* Show the storey of the highlighted step (the stairs lead to another). */
+  PlScene *scene = _pl_plan_view_scene (self);
+  if (trace && scene && step >= 0 && (guint) step < pl_dv_trace_n_steps (trace))
+    {
+      guint cell = pl_dv_trace_get_step (trace, (guint) step)->cell;
+      if (cell < scene->cells.n)
+        pl_plan_view_set_storey (self, scene->cells.v[cell].storey);
+    }
+  else if (trace && camera)
     pl_plan_view_set_storey (self, camera->storey);
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
@@ -605,6 +648,7 @@ static void
 pl_plan_view_dispose (GObject *object)
 {
   PlPlanView *self = PL_PLAN_VIEW (object);
+  g_clear_handle_id (&self->sync_source, g_source_remove);
   GtkWidget *child;
   while ((child = gtk_widget_get_first_child (GTK_WIDGET (self))) != NULL)
     gtk_widget_unparent (child);

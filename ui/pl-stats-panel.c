@@ -598,15 +598,15 @@ build (PlStatsPanel *self)
   gtk_box_append (GTK_BOX (box), self->plot);
   self->tri_chart = pl_chart_new (NULL);
   pl_chart_set_compact (self->tri_chart, TRUE);
-  pl_chart_set_axis (self->tri_chart, PL_CHART_Y, _("k triangles"), PL_CHART_LINEAR);
+  pl_chart_set_axis (self->tri_chart, PL_CHART_Y, _("Triangles (thousands)"), PL_CHART_LINEAR);
   pl_chart_add_series (self->tri_chart, _("DV"), PL_CHART_LINES);
   pl_chart_add_series (self->tri_chart, _("PVS + VFC"), PL_CHART_LINES);
   self->cpu_chart = pl_chart_new (NULL);
   pl_chart_set_compact (self->cpu_chart, TRUE);
-  pl_chart_set_axis (self->cpu_chart, PL_CHART_Y, _("CPU ms"), PL_CHART_LINEAR);
-  pl_chart_add_series (self->cpu_chart, _("DV frames"), PL_CHART_LINES);
-  pl_chart_add_series (self->cpu_chart, _("PVS frames"), PL_CHART_LINES);
-  pl_chart_add_series (self->cpu_chart, _("other"), PL_CHART_LINES);
+  pl_chart_set_axis (self->cpu_chart, PL_CHART_Y, _("CPU per frame (ms)"), PL_CHART_LINEAR);
+  pl_chart_add_series (self->cpu_chart, _("DV"), PL_CHART_LINES);
+  pl_chart_add_series (self->cpu_chart, _("PVS + VFC"), PL_CHART_LINES);
+  pl_chart_add_series (self->cpu_chart, _("Other"), PL_CHART_LINES);
 
   /* The PVS: memory, precompute time and state on one line, then the buttons. */
   GtkWidget *pvs_head = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);

@@ -78,18 +78,25 @@ cell_name (PlTeachingPanel *self, guint cell)
   return scene->cells.v[cell].name;
 }
 
-static const char *
+static PlPortalKind
 portal_kind (PlTeachingPanel *self, gint portal)
 {
   PlScene *scene = pl_document_get_scene (self->doc);
   if (scene == NULL || portal < 0 || (guint) portal >= scene->portals.n)
-    return "";
-  switch (scene->portals.v[portal].kind)
+    return PL_PORTAL_OPEN;
+  return scene->portals.v[portal].kind;
+}
+
+/* "through a door", for a row. */
+static const char *
+portal_phrase (PlTeachingPanel *self, gint portal)
+{
+  switch (portal_kind (self, portal))
     {
-    case PL_PORTAL_DOOR: return _("door");
-    case PL_PORTAL_WINDOW: return _("window");
-    case PL_PORTAL_STAIR: return _("stairs");
-    case PL_PORTAL_OPEN: default: return _("opening");
+    case PL_PORTAL_DOOR: return _("through a door");
+    case PL_PORTAL_WINDOW: return _("through a window");
+    case PL_PORTAL_STAIR: return _("by the stairs");
+    case PL_PORTAL_OPEN: default: return _("through an opening");
     }
 }
 
@@ -108,7 +115,8 @@ step_detail (PlTeachingPanel *self, guint i)
     return g_strdup_printf (_("already seen through step %d: not expanded"), s->covered_by + 1);
   if (s->portal < 0)
     return g_strdup_printf (_("the eye's cell · %u accepted, %u rejected"), s->n_accepted, s->n_rejected);
-  return g_strdup_printf (_("through a %s · %.1f° · %u accepted, %u rejected"), portal_kind (self, s->portal),
+  /* TRANSLATORS: "through a door · 14.3° · 2 accepted, 5 rejected" */
+  return g_strdup_printf (_("%s · %.1f° · %u accepted, %u rejected"), portal_phrase (self, s->portal),
                           wedge_degrees (&s->wedge), s->n_accepted, s->n_rejected);
 }
 
@@ -124,17 +132,45 @@ step_description (PlTeachingPanel *self, guint i)
                               "nothing new can be visible here, so the recursion stops."),
                             cell, deg, s->covered_by + 1);
   if (s->portal < 0)
-    return g_strdup_printf (_("The eye is in %s. The view wedge is %.0f° wide: %u objects here meet it, %u do not. "
-                              "Every passable portal the wedge cuts is followed next."),
-                            cell, deg, s->n_accepted, s->n_rejected);
+    {
+      g_autofree char *met = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "%u object here meets it",
+                                                           "%u objects here meet it", s->n_accepted), s->n_accepted);
+      g_autofree char *missed = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "%u does not", "%u do not",
+                                                              s->n_rejected), s->n_rejected);
+      return g_strdup_printf (_("The eye is in %s. The view wedge is %.0f° wide: %s, %s. Every passable portal "
+                                "the wedge cuts is followed next."), cell, deg, met, missed);
+    }
   const char *from = s->parent >= 0 ? cell_name (self, step_at (self, (guint) s->parent)->cell) : "";
+  g_autofree char *how = NULL;
+  switch (portal_kind (self, s->portal))
+    {
+    case PL_PORTAL_DOOR:
+      how = g_strdup_printf (_("Through the door from %s into %s the wedge narrows to %.1f°."), from, cell, deg);
+      break;
+    case PL_PORTAL_WINDOW:
+      how = g_strdup_printf (_("Through the window from %s into %s the wedge narrows to %.1f°."), from, cell, deg);
+      break;
+    case PL_PORTAL_STAIR:
+      how = g_strdup_printf (_("By the stairs from %s to %s the wedge narrows to %.1f°."), from, cell, deg);
+      break;
+    case PL_PORTAL_OPEN:
+    default:
+      how = g_strdup_printf (_("Through the opening from %s into %s the wedge narrows to %.1f°."), from, cell, deg);
+      break;
+    }
+  g_autofree char *met = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "%u object meets it", "%u objects meet it",
+                                                       s->n_accepted), s->n_accepted);
+  g_autofree char *missed = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "%u does not", "%u do not", s->n_rejected),
+                                             s->n_rejected);
+  g_autofree char *what = NULL;
   if (s->n_whole < s->n_accepted && pl_dv_trace_method (self->trace) == PL_CULL_DV_POLYGON)
-    return g_strdup_printf (_("Through the %s from %s into %s the wedge narrows to %.1f°. %u objects meet it "
-                              "(%u wholly inside; the others are tested triangle by triangle), %u do not."),
-                            portal_kind (self, s->portal), from, cell, deg, s->n_accepted, s->n_whole, s->n_rejected);
-  return g_strdup_printf (_("Through the %s from %s into %s the wedge narrows to %.1f°. %u objects meet it, "
-                            "%u do not."),
-                          portal_kind (self, s->portal), from, cell, deg, s->n_accepted, s->n_rejected);
+    /* TRANSLATORS: "3 objects meet it (2 wholly inside; ...), 5 do not." */
+    what = g_strdup_printf (_("%s (%u wholly inside; the others are tested triangle by triangle), %s."), met,
+                            s->n_whole, missed);
+  else
+    /* TRANSLATORS: "3 objects meet it, 5 do not." */
+    what = g_strdup_printf (_("%s, %s."), met, missed);
+  return g_strdup_printf ("%s %s", how, what);
 }
 
 /* ---- the tree ---- */

@@ -54,6 +54,16 @@ struct _PlWindow {
 
 /* A short message over the 3D view that goes away by itself. */
 void  _pl_window_show_message   (PlWindow *self, const char *text);
+typedef void (*PlDialogResponse) (PlWindow *self, const char *response, gpointer data);
+
+/* Asks a modal question (one after the other when several are asked at
+ * once). `buttons` are triples: response, mnemonic label, style class or ""
+ * (NULL-terminated); the last button is the default. `callback` (may be
+ * NULL) gets the response; `destroy` frees `data` afterwards. */
+void  _pl_window_ask            (PlWindow *self, const char *heading, const char *body,
+                                 const char *const *buttons, PlDialogResponse callback, gpointer data,
+                                 GDestroyNotify destroy);
+void  _pl_window_dispose_dialogs (PlWindow *self);
 /* A modal error dialog; its text is kept as the last error. */
 void  _pl_window_show_error     (PlWindow *self, const char *heading, const char *text);
 /* The translated label of a furniture type ("Desk"). */

@@ -128,7 +128,7 @@ draw_axes (const PlChart *c, cairo_t *cr, const PlChartLayout *l, const AxisRang
       cairo_move_to (cr, x0 + l->width / 2 - _pl_chart_text_width (cr, xl) / 2, y1 + 4 + tick_h + f->pad / 2 + fe.ascent);
       cairo_show_text (cr, xl);
     }
-  if (_pl_chart_has_text (yl))
+  if (_pl_chart_has_text (yl) && !c->compact)
     {
       cairo_save (cr);
       cairo_translate (cr, f->pad + fe.ascent, y0 + l->height / 2 + _pl_chart_text_width (cr, yl) / 2);
@@ -211,7 +211,8 @@ legend_sample (const PlChart *c, cairo_t *cr, guint i, double x, double y, doubl
 static void
 draw_legend (const PlChart *c, cairo_t *cr, const PlChartLayout *l, const Fonts *f)
 {
-  if (c->series.n == 0)
+  const char *unit = c->axis[PL_CHART_Y].label;
+  if (c->series.n == 0 && !(c->compact && _pl_chart_has_text (unit)))
     return;
   _pl_chart_set_font (cr, f->legend, FALSE);
   cairo_font_extents_t fe;
@@ -220,6 +221,13 @@ draw_legend (const PlChart *c, cairo_t *cr, const PlChartLayout *l, const Fonts 
   if (c->compact)
     {
       double x = l->x, y = l->y - 2 - fe.descent - (fe.ascent - fe.descent) / 2;
+      if (_pl_chart_has_text (unit))
+        {
+          set_color (cr, &c->fg);
+          cairo_move_to (cr, x, y + (fe.ascent - fe.descent) / 2);
+          cairo_show_text (cr, unit);
+          x += _pl_chart_text_width (cr, unit) + 3 * gap;
+        }
       for (guint i = 0; i < c->series.n; i++)
         {
           legend_sample (c, cr, i, x, y, sample);

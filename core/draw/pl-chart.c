@@ -297,14 +297,15 @@ _pl_chart_layout_with (const PlChart *c, cairo_t *cr, double width, double heigh
       _pl_chart_set_font (cr, f.title, TRUE);
       top += _pl_chart_line_height (cr) + f.pad;
     }
-  if (c->compact && c->series.n > 0)
+  if (c->compact && (c->series.n > 0 || _pl_chart_has_text (c->axis[PL_CHART_Y].label)))
     {
       _pl_chart_set_font (cr, f.legend, FALSE);
       top += _pl_chart_line_height (cr) + 2;
     }
   _pl_chart_set_font (cr, f.label, FALSE);
   double lh = _pl_chart_line_height (cr);
-  if (_pl_chart_has_text (c->axis[PL_CHART_Y].label))
+  /* Compact charts name the y unit at the start of the legend line. */
+  if (_pl_chart_has_text (c->axis[PL_CHART_Y].label) && !c->compact)
     left += lh + f.pad / 2;
   if (_pl_chart_has_text (c->axis[PL_CHART_X].label))
     bottom += lh + f.pad / 2;

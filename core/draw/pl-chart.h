@@ -51,7 +51,7 @@ void     pl_chart_set_axis      (PlChart *chart, PlChartAxis axis, const char *l
 /* A fixed range; NAN for either end keeps that end automatic. */
 void     pl_chart_set_range     (PlChart *chart, PlChartAxis axis, double min, double max);
 /* Compact charts (live plots) have smaller text, fewer ticks and the legend
- * on one line above the plot. */
+ * on one line above the plot, led by the y axis label (the unit). */
 void     pl_chart_set_compact   (PlChart *chart, gboolean compact);
 /* Foreground (text, axes), background (NULL: transparent) and grid colours. */
 void     pl_chart_set_colors    (PlChart *chart, const PlRgba *fg, const PlRgba *bg, const PlRgba *grid);

@@ -249,17 +249,23 @@ draw_dv_wedges (PlPlanPainter *p, cairo_t *cr, const PlPlanFrame *f)
   cairo_stroke (cr);
 }
 
-/* Figure 6: the view frustum alone, over everything the viewport shows. */
+/* Figure 6: the view frustum alone, as view frustum culling sees it: over
+ * every cell of the storey, walls or not. */
 static void
-draw_frustum (PlPlanPainter *p, cairo_t *cr, const PlWedge *w, const PlRgba *fill)
+draw_frustum (PlPlanPainter *p, cairo_t *cr, const PlPlanFrame *f, const PlWedge *w, const PlRgba *fill)
 {
-  PlVec2 q[4];
-  box_polygon (&p->clip, q);
-  guint m = clip_to_wedge (p, w, q, 4);
-  if (m < 3)
-    return;
+  const PlScene *s = f->scene;
   cairo_new_path (cr);
-  _pl_plan_polygon_path (cr, p->poly.v, m);
+  for (guint i = 0; i < s->cells.n; i++)
+    {
+      const PlCell *c = &s->cells.v[i];
+      if (!cell_on (p, f, c) || !pl_wedge_meets_box (w, &c->bounds))
+        continue;
+      guint m = clip_to_wedge (p, w, c->polygon.v, c->polygon.n);
+      if (m >= 3)
+        _pl_plan_polygon_path (cr, p->poly.v, m);
+    }
+  cairo_set_fill_rule (cr, CAIRO_FILL_RULE_WINDING);
   _pl_plan_set_color (cr, fill);
   cairo_fill (cr);
 }
@@ -427,7 +433,10 @@ draw_viewer (PlPlanPainter *p, cairo_t *cr, const PlPlanFrame *f)
   cairo_set_line_cap (cr, CAIRO_LINE_CAP_BUTT);
 }
 
-/* Cell names at their centres, in pixels (never mirrored), where they fit. */
+/* Cell names near the top of each cell, in pixels (never mirrored), where
+ * they fit; each on a pale plate so it reads over furniture. Plates are one
+ * fill, the text glyph runs from the font cache (a stroked outline halo
+ * would cost more than the rest of the plan). */
 static void
 draw_labels (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, const PlPlanFrame *f)
 {
@@ -436,23 +445,39 @@ draw_labels (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, const PlPl
   cairo_set_matrix (cr, &p->base);
   cairo_select_font_face (cr, "Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size (cr, 11);
-  _pl_plan_set_color (cr, &p->style.label);
-  for (guint i = 0; i < s->cells.n; i++)
+  p->poly.n = 0;
+  for (guint pass = 0; pass < 2; pass++)
     {
-      const PlCell *c = &s->cells.v[i];
-      if (!cell_on (p, f, c) || c->name == NULL || c->name[0] == '\0')
-        continue;
-      double w = (c->bounds.max.x - c->bounds.min.x) * t->scale, h = (c->bounds.max.y - c->bounds.min.y) * t->scale;
-      if (h < 18)
-        continue;
-      cairo_text_extents_t ext;
-      cairo_text_extents (cr, c->name, &ext);
-      if (ext.width + 8 > w)
-        continue;
-      /* Near the top of the cell, clear of the furniture in its middle. */
-      PlVec2 top = pl_plan_transform_to_screen (t, pl_vec2 ((c->bounds.min.x + c->bounds.max.x) / 2, c->bounds.max.y));
-      cairo_move_to (cr, top.x - ext.width / 2 - ext.x_bearing, top.y + 6 - ext.y_bearing);
-      cairo_show_text (cr, c->name);
+      cairo_new_path (cr);
+      for (guint i = 0; i < s->cells.n; i++)
+        {
+          const PlCell *c = &s->cells.v[i];
+          if (!cell_on (p, f, c) || c->name == NULL || c->name[0] == '\0')
+            continue;
+          double w = (c->bounds.max.x - c->bounds.min.x) * t->scale, h = (c->bounds.max.y - c->bounds.min.y) * t->scale;
+          if (h < 20)
+            continue;
+          cairo_text_extents_t ext;
+          cairo_text_extents (cr, c->name, &ext);
+          if (ext.width + 10 > w)
+            continue;
+          PlVec2 top = pl_plan_transform_to_screen (t, pl_vec2 ((c->bounds.min.x + c->bounds.max.x) / 2, c->bounds.max.y));
+          double x = top.x - ext.width / 2, y = top.y + 5;
+          if (pass == 0)
+            cairo_rectangle (cr, floor (x - 3), floor (y), ceil (ext.width + 6), ceil (ext.height + 4));
+          else
+            {
+              cairo_move_to (cr, x - ext.x_bearing, y + 2 - ext.y_bearing);
+              cairo_show_text (cr, c->name);
+            }
+        }
+      if (pass == 0)
+        {
+          const PlRgba *plate = &p->style.cell_neutral;
+          cairo_set_source_rgba (cr, plate->r, plate->g, plate->b, 0.75);
+          cairo_fill (cr);
+          _pl_plan_set_color (cr, &p->style.label);
+        }
     }
   cairo_restore (cr);
 }
@@ -486,7 +511,7 @@ pl_plan_painter_draw (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, c
         {
           PlWedge w;
           pl_wedge_from_view (f->view, &w);
-          draw_frustum (p, cr, &w, &p->style.frustum);
+          draw_frustum (p, cr, f, &w, &p->style.frustum);
         }
     }
   if (f->show & PL_PLAN_SHOW_PORTALS)
