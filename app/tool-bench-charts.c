@@ -81,6 +81,16 @@ chart_fig8 (const Charts *c)
   g_autoptr (PlChart) chart = pl_chart_new ("Figure 8: frame rate along the path per culling method");
   pl_chart_set_axis (chart, PL_CHART_X, "path frame", PL_CHART_LINEAR);
   pl_chart_set_axis (chart, PL_CHART_Y, "frames per second", PL_CHART_LOG);
+  double top = 0;
+  for (guint m = 0; m < BENCH_N_METHODS; m++)
+    {
+      if (!ctx->use[m])
+        continue;
+      for (guint i = 0; i < ctx->n_frames; i++)
+        top = MAX (top, ctx->frames[m][i].frame_ns > 0 ? 1e9 / ctx->frames[m][i].frame_ns : 0);
+    }
+  /* Head room for the legend (top right) above the curves. */
+  pl_chart_set_range (chart, PL_CHART_Y, NAN, top > 0 ? top * 6 : NAN);
   for (guint m = 0; m < BENCH_N_METHODS; m++)
     {
       if (!ctx->use[m])
@@ -140,18 +150,39 @@ chart_fig7 (Charts *c)
       for (guint w = 0; w < 3; w++)
         bench_draw_frame (ctx, c->sub[w * (c->n_sub - 1) / 2], NULL, &f);
     }
+  /* The paper's closing comparison (§6: "about 20 frames per second with
+   * every speedup against about 1 with none"): DV with the tour's options,
+   * in the same interleaved loop, against the first configuration. */
+  static const PlCullMethod dv[2] = { PL_CULL_DV_OBJECT, PL_CULL_DV_POLYGON };
+  double dv_ns[2] = { 0 };
+  PlVisibleSet set;
+  pl_visible_set_init (&set, ctx->scene);
   BenchProgress p;
-  bench_progress_begin (&p, ctx, "figure 7, non-culling speedups", c->n_sub * N);
+  bench_progress_begin (&p, ctx, "figure 7, non-culling speedups", c->n_sub * (N + 2));
   for (guint i = 0; i < c->n_sub; i++)
-    for (guint k = 0; k < N; k++)
-      {
-        pl_renderer_set_options (ctx->renderer, &opt[k]);
-        bench_draw_frame (ctx, c->sub[i], NULL, &f);
-        total_ns[k] += (double) f.render_ns;
-        pl_chart_add_point (chart, series[k], ctx->path_frames[c->sub[i]], 1e9 / MAX (f.render_ns, 1u));
-        bench_progress_step (&p, i * N + k + 1);
-      }
+    {
+      for (guint k = 0; k < N; k++)
+        {
+          pl_renderer_set_options (ctx->renderer, &opt[k]);
+          bench_draw_frame (ctx, c->sub[i], NULL, &f);
+          total_ns[k] += (double) f.render_ns;
+          pl_chart_add_point (chart, series[k], ctx->path_frames[c->sub[i]], 1e9 / MAX (f.render_ns, 1u));
+          bench_progress_step (&p, i * (N + 2) + k + 1);
+        }
+      pl_renderer_set_options (ctx->renderer, &ctx->options);
+      for (guint d = 0; d < 2; d++)
+        if (ctx->use[dv[d]])
+          {
+            guint64 t0 = tool_now_ns ();
+            bench_method_set (ctx, dv[d], c->sub[i], &set);
+            guint64 cull = tool_now_ns () - t0;
+            bench_draw_frame (ctx, c->sub[i], &set, &f);
+            dv_ns[d] += (double) (cull + f.render_ns);
+          }
+      bench_progress_step (&p, (i + 1) * (N + 2));
+    }
   bench_progress_end (&p);
+  pl_visible_set_clear (&set);
   pl_renderer_set_options (ctx->renderer, &ctx->options);
 
   cJSON *j = cJSON_AddObjectToObject (c->json, "figure7");
@@ -162,6 +193,15 @@ chart_fig7 (Charts *c)
       cJSON_AddNumberToObject (j, fig7_configs[k].name, fps);
       g_string_append_printf (c->text, "  %-50s %7.2f fps  (x%.2f)\n", fig7_configs[k].name, fps, fps / base);
     }
+  for (guint d = 0; d < 2; d++)
+    if (ctx->use[dv[d]])
+      {
+        double fps = c->n_sub / (dv_ns[d] / 1e9), base = c->n_sub / (total_ns[0] / 1e9);
+        g_autofree char *name = g_strdup_printf ("%s with the tour's options", pl_cull_method_name (dv[d]));
+        cJSON_AddNumberToObject (j, name, fps);
+        g_string_append_printf (c->text, "  %-50s %7.2f fps  (x%.2f; paper: about 20x with every speedup)\n", name,
+                                fps, fps / base);
+      }
   return save_chart (c, chart, "fig7-non-culling");
 }
 
@@ -475,6 +515,23 @@ chart_error (Charts *c, SweepPoint pts[2][BENCH_SWEEP_STEPS + 1], const SweepPoi
       for (guint k = 0; k <= BENCH_SWEEP_STEPS; k++)
         pl_chart_add_point (chart, s, pts[level][k].excess_triangles, pts[level][k].frame_ms);
     }
+  /* Head room for the legend (top right): it would cover `none` otherwise. */
+  double x_top = 0, y_top = 0, x_low = G_MAXDOUBLE;
+  for (guint m = 0; m < BENCH_N_METHODS; m++)
+    if (ctx->use[m] && isfinite (methods[m].excess_triangles))
+      {
+        x_top = MAX (x_top, methods[m].excess_triangles), y_top = MAX (y_top, methods[m].frame_ms);
+        x_low = MIN (x_low, methods[m].excess_triangles);
+      }
+  for (guint level = 0; level < 2; level++)
+    for (guint k = 0; k <= BENCH_SWEEP_STEPS; k++)
+      if (isfinite (pts[level][k].excess_triangles))
+        x_top = MAX (x_top, pts[level][k].excess_triangles), y_top = MAX (y_top, pts[level][k].frame_ms);
+  /* ... and room left of the oracle, which sits at excess 1. */
+  if (x_top > 0)
+    pl_chart_set_range (chart, PL_CHART_X, x_low > 0 && x_low < G_MAXDOUBLE ? x_low / 2 : NAN, x_top * 4);
+  if (y_top > 0)
+    pl_chart_set_range (chart, PL_CHART_Y, NAN, y_top * 12);
   return save_chart (c, chart, "time-vs-error");
 }
 

@@ -410,6 +410,8 @@ tool_bench_render (const BenchRenderArgs *args)
       g_printerr ("portolan-tool bench: --lighting expects hw or sw\n");
       return 2;
     }
+  if (args->no_illumination)
+    ctx.options.shadow_maps = ctx.options.floor_reflection = FALSE;
   if (!parse_methods (args->methods, ctx.use))
     return 2;
   if (args->frames < 0)

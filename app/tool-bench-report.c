@@ -155,6 +155,7 @@ to_json (const BenchCtx *ctx, const PlPvs *pvs, const BenchClaims *c)
   cJSON_AddNumberToObject (o, "width", ctx->width);
   cJSON_AddNumberToObject (o, "height", ctx->height);
   cJSON_AddStringToObject (o, "lighting", ctx->options.lighting == PL_LIGHTING_SW ? "sw" : "hw");
+  cJSON_AddBoolToObject (o, "illumination", ctx->options.shadow_maps || ctx->options.floor_reflection);
   cJSON_AddStringToObject (o, "gl_renderer", pl_renderer_gl_renderer (ctx->renderer));
   cJSON_AddStringToObject (o, "gl_version", pl_renderer_gl_version (ctx->renderer));
   cJSON_AddBoolToObject (o, "truth", ctx->have_truth);
@@ -196,6 +197,7 @@ to_json (const BenchCtx *ctx, const PlPvs *pvs, const BenchClaims *c)
         json_number (cl, fps, ctx->summary[dv_methods[k]].mean_fps / ctx->summary[PL_CULL_PVS_VFC].mean_fps);
       }
   json_number (cl, "best_dv_speedup_vs_none", c->best_speedup);
+  json_number (cl, "oracle_speedup_vs_none", ctx->summary[BENCH_ORACLE].speedup_vs_none);
   json_number (cl, "best_dv_frame_time_vs_oracle", c->best_oracle_ratio);
   json_number (cl, "best_dv_triangles_culled_pct", c->best_culled_pct);
   json_number (cl, "false_negatives", ctx->have_truth ? (double) c->false_negatives : NAN);
@@ -228,6 +230,9 @@ print_claims (const BenchCtx *ctx, const BenchClaims *c)
   if (isfinite (c->best_speedup))
     g_print ("  frame rate against none: %s %.1fx (target >= 20x; paper 6.4x with DV alone, 20x with every speedup): %s\n",
              pl_cull_method_name (c->best_speedup_method), c->best_speedup, verdict (c->best_speedup >= 20));
+  if (isfinite (sum[BENCH_ORACLE].speedup_vs_none))
+    g_print ("  the oracle (exactly the visible triangles, no culling cost) reaches %.1fx none: "
+             "no culler can do better on this machine\n", sum[BENCH_ORACLE].speedup_vs_none);
   if (isfinite (c->best_oracle_ratio))
     g_print ("  frame time against the oracle: %s %.2fx (target <= 1.5x): %s\n",
              pl_cull_method_name (c->best_oracle_method), c->best_oracle_ratio, verdict (c->best_oracle_ratio <= 1.5));
@@ -244,9 +249,10 @@ static void
 print_table (const BenchCtx *ctx, const PlPvs *pvs)
 {
   const BenchRenderArgs *a = ctx->args;
-  g_print ("%s along %s: %u frames at %ux%u, %s lighting, %u triangles in the model\n", a->scene_file,
-           a->path_file, ctx->n_frames, ctx->width, ctx->height,
-           ctx->options.lighting == PL_LIGHTING_SW ? "software (sw)" : "shader (hw)", ctx->total_triangles);
+  g_print ("%s along %s: %u frames at %ux%u, %s lighting, illumination textures %s, %u triangles in the model\n",
+           a->scene_file, a->path_file, ctx->n_frames, ctx->width, ctx->height,
+           ctx->options.lighting == PL_LIGHTING_SW ? "software (sw)" : "shader (hw)",
+           ctx->options.shadow_maps || ctx->options.floor_reflection ? "on" : "off", ctx->total_triangles);
   g_print ("GL: %s, %s\n\n", pl_renderer_gl_renderer (ctx->renderer), pl_renderer_gl_version (ctx->renderer));
   g_print ("%-10s %8s %8s %7s %9s %9s %8s %8s %9s %8s %6s %7s", "method", "mean fps", "med fps", "×none",
            "frame ms", "render ms", "cull µs", "objects", "triangles", "culled %", "CPU %", "×oracle");

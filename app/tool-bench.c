@@ -293,14 +293,14 @@ bench_scaling (const char *sizes, guint n_views, gboolean json)
 int
 tool_bench (int argc, char **argv)
 {
-  gboolean json = FALSE, no_render = FALSE, scaling = FALSE, truth = FALSE;
+  gboolean json = FALSE, no_render = FALSE, scaling = FALSE, truth = FALSE, no_illumination = FALSE;
   gint repeat = 5, views = 500, frames = 0;
   g_autofree char *path_file = NULL, *methods = NULL, *sizes = NULL;
   g_autofree char *size = NULL, *lighting = NULL, *csv_file = NULL, *svg_dir = NULL;
   GOptionEntry entries[] = {
     { "path", 0, 0, G_OPTION_ARG_FILENAME, &path_file, "Walkthrough path to follow", "FILE" },
     { "no-render", 0, 0, G_OPTION_ARG_NONE, &no_render, "Cull only, draw nothing", NULL },
-    { "methods", 0, 0, G_OPTION_ARG_STRING, &methods, "Comma-separated methods (default: all)", "LIST" },
+    { "methods", 0, 0, G_OPTION_ARG_STRING, &methods, "Comma-separated methods (default: all; rendering adds oracle)", "LIST" },
     { "repeat", 0, 0, G_OPTION_ARG_INT, &repeat, "Timed runs of the path per method (default 5)", "N" },
     { "scaling", 0, 0, G_OPTION_ARG_NONE, &scaling, "DV per frame and PVS cost on growing grids", NULL },
     { "sizes", 0, 0, G_OPTION_ARG_STRING, &sizes, "Grid sizes in cells for --scaling (default 100,1000,10000)", "LIST" },
@@ -313,6 +313,8 @@ tool_bench (int argc, char **argv)
     { "csv", 0, 0, G_OPTION_ARG_FILENAME, &csv_file, "Write one row per frame and method", "FILE" },
     { "svg", 0, 0, G_OPTION_ARG_FILENAME, &svg_dir, "Write the charts (SVG and PNG) into DIR", "DIR" },
     { "truth", 0, 0, G_OPTION_ARG_NONE, &truth, "Compare every frame with the pixel reference", NULL },
+    { "no-illumination", 0, 0, G_OPTION_ARG_NONE, &no_illumination,
+      "Render without the illumination textures (shadow maps, floor reflection)", NULL },
     { NULL }
   };
   if (!tool_parse_options ("bench", "[SCENE]",
@@ -334,16 +336,18 @@ tool_bench (int argc, char **argv)
   if (!no_render)
     {
 #ifdef PL_HAVE_RENDER
-      BenchRenderArgs args = { argv[1], path_file, methods, size, lighting, csv_file, svg_dir, frames, truth, json };
+      BenchRenderArgs args = { argv[1], path_file, methods, size, lighting, csv_file, svg_dir, frames, truth,
+                               no_illumination, json };
       return tool_bench_render (&args);
 #else
       g_printerr ("portolan-tool bench: rendering needs the renderer, which this build does not have; use --no-render\n");
       return 2;
 #endif
     }
-  if (frames != 0 || size || lighting || csv_file || svg_dir || truth)
+  if (frames != 0 || size || lighting || csv_file || svg_dir || truth || no_illumination)
     {
-      g_printerr ("portolan-tool bench: --frames, --size, --lighting, --csv, --svg and --truth only apply when rendering\n");
+      g_printerr ("portolan-tool bench: --frames, --size, --lighting, --csv, --svg, --truth and --no-illumination "
+                  "only apply when rendering\n");
       return 2;
     }
   return bench_tour (argv[1], path_file, methods, (guint) repeat, json);

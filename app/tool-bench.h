@@ -19,6 +19,7 @@ typedef struct {
   const char *svg_dir;     /* charts, NULL: none */
   gint        frames;      /* frames spread over the path, <= 0: every frame */
   gboolean    truth;       /* compare every frame with the pixel reference */
+  gboolean    no_illumination;  /* draw without shadow maps and floor reflection */
   gboolean    json;
 } BenchRenderArgs;
 

@@ -58,6 +58,12 @@ if is_variable('portolan_render_dep')
          timeout: 300)
   endforeach
 endif
+# bench test: a tiny rendering benchmark through portolan-tool (checks keys and truth, never timing)
+if is_variable('portolan_render_dep')
+  test('bench', executable('test-bench', 'test-bench.c', dependencies: [portolan_render_dep, cjson_dep]),
+       env: test_env, protocol: 'tap', args: [portolan_tool.full_path(), '--tap'], depends: portolan_tool,
+       suite: 'render', timeout: 300)
+endif
 # ui tests
 if is_variable('portolan_ui_dep')
   ui_env = environment()

@@ -397,6 +397,41 @@ test_portal_tolerance (void)
     }
 }
 
+/* A door on an oblique wall: its end points, computed along the wall, are
+ * rounded off the cells' shared edge by an ulp or so and must still pass;
+ * moved a millimetre off the edge they must not. */
+static void
+test_portal_oblique (void)
+{
+  const double off[] = { 0, 1e-3 };
+  for (guint k = 0; k < G_N_ELEMENTS (off); k++)
+    {
+      g_autoptr (PlScene) s = pl_scene_new (catalog);
+      pl_scene_add_storey (s, "ground", 0, 3);
+      const PlVec2 a[] = { { 0, 0 }, { 10, 0 }, { 10, 7 } };
+      const PlVec2 b[] = { { 0, 0 }, { 10, 7 }, { 10, 10 }, { 0, 10 } };
+      pl_scene_add_cell (s, "a", PL_CELL_ROOM, 0, a, 3);
+      pl_scene_add_cell (s, "b", PL_CELL_ROOM, 0, b, 4);
+      pl_scene_add_wall (s, 0, pl_vec2 (0, 0), pl_vec2 (10, 7), 0.1, 3);
+      sample_add_opening (s, PL_OPENING_DOOR, 0, 3.1, 0.9, 0, 2, TRUE, PL_HINGE_START, 1);
+      PlVec2 pa, pb;
+      pl_scene_opening_segment (s, 0, &pa, &pb);
+      /* Perpendicular to the wall, towards cell a. */
+      PlVec2 n = pl_vec2 (7 / sqrt (149.0), -10 / sqrt (149.0));
+      pa = pl_vec2_add (pa, pl_vec2_scale (n, off[k]));
+      pb = pl_vec2_add (pb, pl_vec2_scale (n, off[k]));
+      pl_scene_add_portal (s, PL_PORTAL_DOOR, 0, 1, pa, pb, 0);
+      pl_scene_finish (s);
+      g_autoptr (GError) error = NULL;
+      gboolean ok = pl_scene_validate (s, &error);
+      if (k == 0)
+        g_assert_no_error (error);
+      else
+        g_assert_true (error != NULL && strstr (error->message, "not on the shared boundary") != NULL);
+      g_assert_cmpint (ok, ==, k == 0);
+    }
+}
+
 /* A file that breaks a rule leaves nothing behind: the loader frees its
  * scene (checked under the sanitizers and valgrind) and returns NULL. */
 static void
@@ -427,6 +462,7 @@ main (int argc, char **argv)
   g_test_add_func ("/scene/validate/overlap-brute-force", test_overlap_brute_force);
   g_test_add_func ("/scene/validate/overlap-grid", test_overlap_grid);
   g_test_add_func ("/scene/validate/portal-tolerance", test_portal_tolerance);
+  g_test_add_func ("/scene/validate/portal-oblique", test_portal_oblique);
   g_test_add_func ("/scene/validate/refused-whole", test_refused_whole);
   int ret = g_test_run ();
   pl_catalog_unref (catalog);

@@ -16,7 +16,7 @@ ui_sources = files(
   'pl-window-files.c',
 )
 # the plan view, statistics and teaching mode (cairo painters from core/draw)
-ui_sources += files('pl-plan-view.c', 'pl-plan-view-input.c', 'pl-stats-panel.c', 'pl-teaching-panel.c')
+ui_sources += files('pl-plan-view.c', 'pl-plan-view-controls.c', 'pl-plan-view-input.c', 'pl-stats-panel.c', 'pl-stats-panel-build.c', 'pl-teaching-panel.c', 'pl-teaching-steps.c')
 
 ui_deps = [gtk_dep, portolan_render_dep, portolan_dep]
 ui_deps += [portolan_draw_dep]

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* pl-plan-view-private.h: the plan view's struct, shared by pl-plan-view.c
- * (results, drawing, controls) and pl-plan-view-input.c (pointer and keys). */
+ * (results, drawing, properties), pl-plan-view-controls.c (the controls over
+ * the plan) and pl-plan-view-input.c (pointer and keys). */
 #pragma once
 
 #include "pl-plan-view.h"
@@ -58,6 +59,7 @@ struct _PlPlanView {
   GtkStringList  *storey_names;
   gboolean        filling_storeys;
   guint           sync_source;     /* idle bringing the controls up to date */
+  GtkWidget      *legend;
   GtkWidget      *legend_pvs;      /* the "In the PVS only" entry */
   GtkWidget      *legend_wedge;
   GtkWidget      *legend_frustum;
@@ -81,6 +83,16 @@ PlScene *_pl_plan_view_scene     (PlPlanView *self);
 /* Zooms by `factor` around widget point (x, y). */
 void  _pl_plan_view_zoom_at      (PlPlanView *self, double x, double y, double factor);
 void  _pl_plan_view_pan          (PlPlanView *self, double dx, double dy);
+
+/* pl-plan-view-controls.c: builds the controls over the plan; refills the
+ * storey selector from the scene; shows the legend entries that apply;
+ * brings the controls up to date from an idle (never while drawing);
+ * follows the theme's lightness (TRUE when the palette changed). */
+void     _pl_plan_view_build_controls (PlPlanView *self);
+void     _pl_plan_view_fill_storeys   (PlPlanView *self);
+void     _pl_plan_view_update_legend  (PlPlanView *self);
+void     _pl_plan_view_schedule_sync  (PlPlanView *self);
+gboolean _pl_plan_view_update_style   (PlPlanView *self);
 
 /* Installs the gestures and the key controller (pl-plan-view-input.c). */
 void  _pl_plan_view_init_input   (PlPlanView *self);

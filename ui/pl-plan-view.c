@@ -47,60 +47,16 @@ _pl_plan_view_invalidate (PlPlanView *self)
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
-/* ---- style ---- */
 
-static void
-update_style (PlPlanView *self)
-{
-  GtkSettings *settings = gtk_widget_get_settings (GTK_WIDGET (self));
-  gboolean prefer_dark = FALSE;
-  g_autofree char *theme = NULL;
-  g_object_get (settings, "gtk-application-prefer-dark-theme", &prefer_dark, "gtk-theme-name", &theme, NULL);
-  gboolean dark = prefer_dark || (theme != NULL && g_str_has_suffix (theme, "-dark"));
-  if (dark == self->dark && self->painter != NULL)
-    return;
-  self->dark = dark;
-  PlPlanStyle style;
-  pl_plan_style_init (&style, dark);
-  pl_plan_painter_set_style (self->painter, &style);
-  gtk_widget_queue_draw (GTK_WIDGET (self));
-}
 
 static void
 on_settings_notify (GObject *settings, GParamSpec *pspec, gpointer data)
 {
-  update_style (PL_PLAN_VIEW (data));
+  if (_pl_plan_view_update_style (PL_PLAN_VIEW (data)))
+    _pl_plan_view_schedule_sync (PL_PLAN_VIEW (data));
 }
 
-/* ---- storeys ---- */
 
-static void
-fill_storeys (PlPlanView *self)
-{
-  PlScene *scene = _pl_plan_view_scene (self);
-  guint n = scene ? scene->storeys.n : 0;
-  self->filling_storeys = TRUE;
-  g_autoptr (GPtrArray) names = g_ptr_array_new ();
-  for (guint i = 0; i < n; i++)
-    g_ptr_array_add (names, scene->storeys.v[i].name);
-  g_ptr_array_add (names, NULL);
-  gtk_string_list_splice (self->storey_names, 0, g_list_model_get_n_items (G_LIST_MODEL (self->storey_names)),
-                          (const char *const *) names->pdata);
-  if (self->storey >= n)
-    self->storey = 0;
-  gtk_drop_down_set_selected (GTK_DROP_DOWN (self->storey_dropdown), self->storey);
-  gtk_widget_set_visible (self->storey_dropdown, n > 1);
-  self->filling_storeys = FALSE;
-}
-
-static void
-on_storey_selected (GObject *dropdown, GParamSpec *pspec, gpointer data)
-{
-  PlPlanView *self = data;
-  guint row = gtk_drop_down_get_selected (GTK_DROP_DOWN (dropdown));
-  if (!self->filling_storeys && row != GTK_INVALID_LIST_POSITION)
-    pl_plan_view_set_storey (self, row);
-}
 
 void
 pl_plan_view_set_storey (PlPlanView *self, guint storey)
@@ -190,36 +146,8 @@ _pl_plan_view_pan (PlPlanView *self, double dx, double dy)
 
 /* ---- results ---- */
 
-static void
-update_legend (PlPlanView *self)
-{
-  gtk_widget_set_visible (self->legend_pvs, self->have_pvs);
-  gtk_widget_set_visible (self->legend_wedge, self->overlay == PL_PLAN_OVERLAY_DV);
-  gtk_widget_set_visible (self->legend_frustum, self->overlay == PL_PLAN_OVERLAY_PVS);
-}
 
-static gboolean
-sync_controls (gpointer data)
-{
-  PlPlanView *self = data;
-  self->sync_source = 0;
-  update_legend (self);
-  if (gtk_drop_down_get_selected (GTK_DROP_DOWN (self->storey_dropdown)) != self->storey)
-    {
-      self->filling_storeys = TRUE;
-      gtk_drop_down_set_selected (GTK_DROP_DOWN (self->storey_dropdown), self->storey);
-      self->filling_storeys = FALSE;
-      g_object_notify_by_pspec (G_OBJECT (self), props[PROP_STOREY]);
-    }
-  return G_SOURCE_REMOVE;
-}
 
-static void
-schedule_sync_controls (PlPlanView *self)
-{
-  if (self->sync_source == 0)
-    self->sync_source = g_idle_add_full (G_PRIORITY_HIGH_IDLE, sync_controls, self, NULL);
-}
 
 /* The culler's set for the 3D view's camera, DV's trace (from dv-object
  * when the method is not DV), and the PVS of the eye's cells. */
@@ -256,11 +184,11 @@ ensure_results (PlPlanView *self)
       if (self->view.storey < s->storeys.n && self->view.storey != self->storey)
         {
           self->storey = self->view.storey;
-          schedule_sync_controls (self);
+          _pl_plan_view_schedule_sync (self);
         }
     }
   if (had_pvs != self->have_pvs)
-    schedule_sync_controls (self);
+    _pl_plan_view_schedule_sync (self);
 }
 
 static void
@@ -271,6 +199,9 @@ pl_plan_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
   PlScene *scene = _pl_plan_view_scene (self);
   if (scene != NULL && w > 0 && h > 0)
     {
+      /* The theme may have changed under us; the swatches follow from an idle. */
+      if (_pl_plan_view_update_style (self))
+        _pl_plan_view_schedule_sync (self);
       sync_size (self);
       ensure_results (self);
       PlPlanFrame *f = &self->last_frame;
@@ -354,7 +285,7 @@ on_document_changed (PlDocument *doc, guint flags, gpointer changes, gpointer da
       self->viewer_storey = -1;
       self->storey = 0;
       self->shown_trace = NULL;
-      fill_storeys (self);
+      _pl_plan_view_fill_storeys (self);
     }
   _pl_plan_view_invalidate (self);
 }
@@ -431,158 +362,18 @@ pl_plan_view_set_overlay (PlPlanView *self, PlPlanOverlay overlay)
   /* Figure 6 needs a PVS: ask for one, as choosing PVS + VFC does. */
   if (overlay == PL_PLAN_OVERLAY_PVS && self->doc && pl_document_get_pvs (self->doc) == NULL)
     pl_document_compute_pvs (self->doc);
-  update_legend (self);
+  _pl_plan_view_update_legend (self);
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_OVERLAY]);
   _pl_plan_view_invalidate (self);
 }
 
 PlPlanOverlay pl_plan_view_get_overlay (PlPlanView *self) { return self->overlay; }
 
-/* ---- controls ---- */
 
-typedef enum { SWATCH_VISIBLE, SWATCH_PVS, SWATCH_CULLED, SWATCH_WEDGE, SWATCH_FRUSTUM } SwatchKind;
 
-static void
-draw_swatch (GtkDrawingArea *area, cairo_t *cr, int w, int h, gpointer data)
-{
-  PlPlanView *self = PL_PLAN_VIEW (g_object_get_data (G_OBJECT (area), "plan-view"));
-  const PlPlanStyle *st = pl_plan_painter_get_style (self->painter);
-  SwatchKind kind = GPOINTER_TO_INT (data);
-  const PlRgba *c = kind == SWATCH_VISIBLE ? &st->cell_visible : kind == SWATCH_PVS ? &st->cell_pvs
-                    : kind == SWATCH_CULLED ? &st->cell_culled : kind == SWATCH_WEDGE ? &st->wedge : &st->frustum;
-  cairo_rectangle (cr, 0.5, 0.5, w - 1, h - 1);
-  if (kind >= SWATCH_WEDGE)
-    {
-      cairo_set_source_rgba (cr, st->cell_visible.r, st->cell_visible.g, st->cell_visible.b, 1);
-      cairo_fill_preserve (cr);
-    }
-  cairo_set_source_rgba (cr, c->r, c->g, c->b, c->a);
-  cairo_fill_preserve (cr);
-  cairo_set_source_rgba (cr, st->cell_outline.r, st->cell_outline.g, st->cell_outline.b, 1);
-  cairo_set_line_width (cr, 1);
-  cairo_stroke (cr);
-}
 
-static GtkWidget *
-legend_entry (PlPlanView *self, SwatchKind kind, const char *text, const char *tooltip)
-{
-  GtkWidget *box = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 4);
-  GtkWidget *swatch = gtk_drawing_area_new ();
-  gtk_drawing_area_set_content_width (GTK_DRAWING_AREA (swatch), 12);
-  gtk_drawing_area_set_content_height (GTK_DRAWING_AREA (swatch), 12);
-  gtk_widget_set_valign (swatch, GTK_ALIGN_CENTER);
-  g_object_set_data (G_OBJECT (swatch), "plan-view", self);
-  gtk_drawing_area_set_draw_func (GTK_DRAWING_AREA (swatch), draw_swatch, GINT_TO_POINTER (kind), NULL);
-  gtk_box_append (GTK_BOX (box), swatch);
-  gtk_box_append (GTK_BOX (box), gtk_label_new (text));
-  gtk_widget_set_tooltip_text (box, tooltip);
-  return box;
-}
 
-static GtkWidget *
-icon_button (const char *icon, const char *action, const char *tooltip)
-{
-  GtkWidget *b = gtk_button_new_from_icon_name (icon);
-  gtk_actionable_set_action_name (GTK_ACTIONABLE (b), action);
-  gtk_widget_set_tooltip_text (b, tooltip);
-  gtk_accessible_update_property (GTK_ACCESSIBLE (b), GTK_ACCESSIBLE_PROPERTY_LABEL, tooltip, -1);
-  return b;
-}
 
-static GtkWidget *
-overlay_button (const char *label, const char *target, const char *tooltip)
-{
-  GtkWidget *b = gtk_toggle_button_new_with_label (label);
-  gtk_actionable_set_action_name (GTK_ACTIONABLE (b), "plan.overlay");
-  gtk_actionable_set_action_target (GTK_ACTIONABLE (b), "s", target);
-  gtk_widget_set_tooltip_text (b, tooltip);
-  return b;
-}
-
-static void
-ensure_css (void)
-{
-  static gboolean done;
-  if (done || gdk_display_get_default () == NULL)
-    return;
-  done = TRUE;
-  g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
-  gtk_css_provider_load_from_data (css,
-                                   ".pl-plan-panel { background-color: alpha(@theme_base_color, 0.92);"
-                                   " border-radius: 8px; padding: 4px 8px;"
-                                   " box-shadow: 0 1px 3px alpha(black, 0.25); }"
-                                   ".pl-plan-legend { font-size: smaller; }", -1);
-  gtk_style_context_add_provider_for_display (gdk_display_get_default (), GTK_STYLE_PROVIDER (css),
-                                              GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
-}
-
-static void
-build_controls (PlPlanView *self)
-{
-  ensure_css ();
-  GtkWidget *top = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
-  gtk_widget_set_valign (top, GTK_ALIGN_START);
-  gtk_widget_set_margin_start (top, 8);
-  gtk_widget_set_margin_end (top, 8);
-  gtk_widget_set_margin_top (top, 8);
-  gtk_widget_set_can_target (top, TRUE);
-
-  self->storey_names = gtk_string_list_new (NULL);
-  self->storey_dropdown = gtk_drop_down_new (G_LIST_MODEL (g_object_ref (self->storey_names)), NULL);
-  gtk_widget_set_tooltip_text (self->storey_dropdown, _("Storey shown in the plan"));
-  gtk_accessible_update_property (GTK_ACCESSIBLE (self->storey_dropdown), GTK_ACCESSIBLE_PROPERTY_LABEL,
-                                  _("Storey"), -1);
-  gtk_widget_set_valign (self->storey_dropdown, GTK_ALIGN_START);
-  g_signal_connect_object (self->storey_dropdown, "notify::selected", G_CALLBACK (on_storey_selected), self, 0);
-  gtk_box_append (GTK_BOX (top), self->storey_dropdown);
-
-  GtkWidget *spacer = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
-  gtk_widget_set_hexpand (spacer, TRUE);
-  gtk_widget_set_can_target (spacer, FALSE);
-  gtk_box_append (GTK_BOX (top), spacer);
-
-  GtkWidget *overlay = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
-  gtk_widget_add_css_class (overlay, "linked");
-  gtk_widget_set_valign (overlay, GTK_ALIGN_START);
-  gtk_box_append (GTK_BOX (overlay),
-                  overlay_button (_("DV"), "dv", _("Show the wedges of dynamic visibility through each portal sequence")));
-  gtk_box_append (GTK_BOX (overlay),
-                  overlay_button (_("PVS"), "pvs", _("Show what the potential visible set and view frustum culling keep instead")));
-  gtk_box_append (GTK_BOX (top), overlay);
-
-  GtkWidget *zoom = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
-  gtk_widget_add_css_class (zoom, "linked");
-  gtk_widget_set_valign (zoom, GTK_ALIGN_START);
-  gtk_box_append (GTK_BOX (zoom), icon_button ("zoom-out-symbolic", "plan.zoom-out", _("Zoom out (−)")));
-  gtk_box_append (GTK_BOX (zoom), icon_button ("zoom-in-symbolic", "plan.zoom-in", _("Zoom in (+)")));
-  gtk_box_append (GTK_BOX (zoom), icon_button ("zoom-fit-best-symbolic", "plan.fit", _("Fit the plan to the view (0)")));
-  gtk_box_append (GTK_BOX (top), zoom);
-  gtk_widget_set_parent (top, GTK_WIDGET (self));
-
-  GtkWidget *legend = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 10);
-  gtk_widget_add_css_class (legend, "pl-plan-panel");
-  gtk_widget_add_css_class (legend, "pl-plan-legend");
-  gtk_widget_set_halign (legend, GTK_ALIGN_START);
-  gtk_widget_set_valign (legend, GTK_ALIGN_END);
-  gtk_widget_set_margin_start (legend, 8);
-  gtk_widget_set_margin_bottom (legend, 8);
-  gtk_widget_set_margin_end (legend, 8);
-  gtk_box_append (GTK_BOX (legend), legend_entry (self, SWATCH_VISIBLE, _("Drawn"),
-                                                  _("Cells visited and furniture drawn by the culling method")));
-  self->legend_pvs = legend_entry (self, SWATCH_PVS, _("PVS only"),
-                                   _("In the potential visible set of the viewer's cell, but not drawn"));
-  gtk_box_append (GTK_BOX (legend), self->legend_pvs);
-  gtk_box_append (GTK_BOX (legend), legend_entry (self, SWATCH_CULLED, _("Culled"), _("Not drawn")));
-  self->legend_wedge = legend_entry (self, SWATCH_WEDGE, _("Sight wedges"),
-                                     _("The view wedge narrowed through each portal it passes"));
-  gtk_box_append (GTK_BOX (legend), self->legend_wedge);
-  self->legend_frustum = legend_entry (self, SWATCH_FRUSTUM, _("View frustum"),
-                                       _("The view frustum, which PVS + view frustum culling applies after the PVS"));
-  gtk_box_append (GTK_BOX (legend), self->legend_frustum);
-  gtk_widget_set_can_target (legend, FALSE);
-  gtk_widget_set_parent (legend, GTK_WIDGET (self));
-  update_legend (self);
-}
 
 /* ---- actions ---- */
 
@@ -641,7 +432,7 @@ pl_plan_view_root (GtkWidget *widget)
   g_signal_connect_object (settings, "notify::gtk-application-prefer-dark-theme", G_CALLBACK (on_settings_notify),
                            widget, 0);
   g_signal_connect_object (settings, "notify::gtk-theme-name", G_CALLBACK (on_settings_notify), widget, 0);
-  update_style (PL_PLAN_VIEW (widget));
+  _pl_plan_view_update_style (PL_PLAN_VIEW (widget));
 }
 
 static void
@@ -732,7 +523,7 @@ pl_plan_view_init (PlPlanView *self)
                                   GTK_ACCESSIBLE_PROPERTY_DESCRIPTION,
                                   _("The plan of the storey, coloured by what the culling method draws. Drag to pan, "
                                     "scroll to zoom, click a door to open or close it, drag furniture to move it"), -1);
-  build_controls (self);
+  _pl_plan_view_build_controls (self);
   _pl_plan_view_init_input (self);
 }
 

@@ -206,8 +206,58 @@ legend_sample (const PlChart *c, cairo_t *cr, guint i, double x, double y, doubl
     }
 }
 
-/* Compact: one line above the plot. Otherwise a box in the plot's top
- * right corner, one series a row. */
+/* How much of the data a box would hide: points inside it, and points of
+ * lines sampled between them. */
+static guint
+covered (const PlChart *c, const PlChartLayout *l, double bx, double by, double bw, double bh)
+{
+  guint n = 0;
+  for (guint i = 0; i < c->series.n; i++)
+    {
+      const Series *s = &c->series.v[i];
+      double px = NAN, py = NAN;
+      for (guint k = 0; k < s->points.n; k++)
+        {
+          double sx, sy;
+          if (!pl_chart_map (c, l, s->points.v[k].x, s->points.v[k].y, &sx, &sy))
+            {
+              px = NAN;
+              continue;
+            }
+          int steps = s->marks != PL_CHART_POINTS && isfinite (px) ? 8 : 1;
+          for (int j = 1; j <= steps; j++)
+            {
+              double x = steps > 1 ? px + (sx - px) * j / steps : sx, y = steps > 1 ? py + (sy - py) * j / steps : sy;
+              n += x >= bx && x <= bx + bw && y >= by && y <= by + bh;
+            }
+          px = sx;
+          py = sy;
+        }
+    }
+  return n;
+}
+
+/* The plot corner where the legend hides the least data (top right first). */
+static void
+legend_corner (const PlChart *c, const PlChartLayout *l, double bw, double bh, double *bx, double *by)
+{
+  const double xs[2] = { l->x + l->width - bw - 8, l->x + 8 }, ys[2] = { l->y + 8, l->y + l->height - bh - 8 };
+  guint best = G_MAXUINT;
+  for (int j = 0; j < 2; j++)
+    for (int i = 0; i < 2; i++)
+      {
+        guint n = covered (c, l, xs[i], ys[j], bw, bh);
+        if (n < best)
+          {
+            best = n;
+            *bx = xs[i];
+            *by = ys[j];
+          }
+      }
+}
+
+/* Compact: one line above the plot. Otherwise a box in the corner of the
+ * plot where it hides the least, one series a row. */
 static void
 draw_legend (const PlChart *c, cairo_t *cr, const PlChartLayout *l, const Fonts *f)
 {
@@ -243,7 +293,8 @@ draw_legend (const PlChart *c, cairo_t *cr, const PlChartLayout *l, const Fonts 
   for (guint i = 0; i < c->series.n; i++)
     widest = MAX (widest, _pl_chart_text_width (cr, c->series.v[i].name));
   double bw = gap + sample + gap + widest + gap, bh = gap + row * c->series.n + gap - 4;
-  double bx = l->x + l->width - bw - 8, by = l->y + 8;
+  double bx = l->x, by = l->y;
+  legend_corner (c, l, bw, bh, &bx, &by);
   cairo_rectangle (cr, crisp (bx), crisp (by), floor (bw), floor (bh));
   PlRgba back = c->has_bg ? c->bg : pl_rgba_from_hex (0xffffff, 1);
   cairo_set_source_rgba (cr, back.r, back.g, back.b, 0.9);
