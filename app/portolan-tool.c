@@ -18,7 +18,7 @@ static const ToolCommand commands[] = {
   /* verify: culling correctness */
   { "verify", "Check every culler against the exact reference; exit 1 on a false negative", tool_verify },
   /* bench: culling and rendering benchmarks */
-  { "bench", "Culling benchmarks along a path (--no-render) and on growing grids (--scaling)", tool_bench },
+  { "bench", "Rendering and culling benchmarks along a path, culling on growing grids (--scaling)", tool_bench },
 #ifdef PL_HAVE_DRAW
   /* plan: the plan painter (PNG, SVG, timing) */
   { "plan", "Draw a storey's plan with the culling result (PNG, SVG) or time the drawing", tool_plan },

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* portolan: the GTK application. `portolan` opens the bundled department
- * building, `portolan FILE` opens FILE. */
+ * building, `portolan FILE` opens FILE; `portolan --benchmark-tour[=REPORT]`
+ * measures the application on it and quits (see `portolan --help`). */
 #define G_LOG_DOMAIN "portolan"
 #include "config.h"
 
@@ -24,5 +25,6 @@ main (int argc, char **argv)
   g_set_application_name (_("Portolan"));
 
   g_autoptr (PlApplication) app = pl_application_new ();
-  return g_application_run (G_APPLICATION (app), argc, argv);
+  int status = g_application_run (G_APPLICATION (app), argc, argv);
+  return status != 0 ? status : pl_application_get_exit_status (app);
 }

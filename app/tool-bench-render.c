@@ -10,7 +10,8 @@
  *  2. warm-up: frames drawn with no culling, because a fresh llvmpipe
  *     process runs 2-3x slower until one large draw has happened
  *     (PLATFORM.md), then a few untimed frames before each method's tour;
- *  3. per method, the tour: cull (the culler's own time), draw, glFinish.
+ *  3. the tours, every method's whole tour, the methods taking turns frame
+ *     by frame (run_tours()): cull (the culler's own time), draw, glFinish.
  *     Each frame is timed whole, so a method's frame rate includes its
  *     culling cost (the oracle has none: its set was computed in step 1);
  *  4. the summary (tool-bench-report.c) and the charts (tool-bench-charts.c). */
@@ -269,32 +270,75 @@ truth_pass (BenchCtx *ctx, PlVisibleSet *set)
 
 /* ---- the timed tours ---- */
 
+/* Every method draws the whole tour once; the methods take turns frame by
+ * frame. The machine is shared (and llvmpipe's threads compete with
+ * whatever else runs), so a tour run after another would carry any change
+ * of load into the comparison between methods; taking turns puts every
+ * method's frame i at the same moment, which the per-frame claims (DV
+ * against PVS+VFC on every frame) need. Measured on the department at
+ * 1280x1024: the turn-taking times agree with method-by-method tours
+ * within the noise (none 37.4 / 37.6 ms, dv-polygon 18.3 / 18.2, oracle
+ * 17.4 / 17.3), while method-by-method tours under a build's load showed
+ * vfc-box and vfc-circle, which draw the same triangles, 25% apart. */
 static void
-run_tour (BenchCtx *ctx, guint method, PlVisibleSet *set)
+run_tours (BenchCtx *ctx, PlVisibleSet *set)
 {
-  g_autofree char *what = g_strdup_printf ("tour, %s", bench_method_name (method));
-  bench_warm_up (ctx, (gint) method, BENCH_WARMUP_METHOD, set);
+  guint n_methods = 0, repeat = (guint) MAX (ctx->args->repeat, 1);
+  for (guint m = 0; m < BENCH_N_METHODS; m++)
+    if (ctx->use[m])
+      {
+        bench_warm_up (ctx, (gint) m, BENCH_WARMUP_METHOD, set);
+        n_methods++;
+      }
+  /* With --repeat R each frame is drawn R times per method in a row of
+   * turns, and its figures are the medians: one hiccup of the machine then
+   * decides no per-frame comparison. */
+  double *t = g_new (double, (gsize) BENCH_N_METHODS * 4 * repeat);
+  g_autofree char *what = g_strdup_printf ("tours, %u methods taking turns", n_methods);
   BenchProgress p;
   bench_progress_begin (&p, ctx, what, ctx->n_frames);
   for (guint i = 0; i < ctx->n_frames; i++)
     {
-      BenchFrame *f = &ctx->frames[method][i];
-      f->path_frame = ctx->path_frames[i];
-      if (method == BENCH_ORACLE)
-        oracle_set (ctx, i, set);   /* no culling cost: the truth came from the untimed pass */
-      guint64 t0 = tool_now_ns ();
-      if (method != BENCH_ORACLE)
-        pl_culler_run (ctx->culler, (PlCullMethod) method, &ctx->views[i], set, NULL);
-      guint64 t1 = tool_now_ns ();
-      bench_draw_frame (ctx, i, set, f);
-      f->frame_ns = (t1 - t0) + f->render_ns;
-      f->cull_ns = method == BENCH_ORACLE ? 0 : set->stats.ns;
-      f->cells_visited = set->stats.cells_visited;
-      f->objects_drawn = set->stats.objects_accepted;
-      f->triangles_drawn = set->stats.triangles_drawn;
+      for (guint r = 0; r < repeat; r++)
+        for (guint method = 0; method < BENCH_N_METHODS; method++)
+          {
+            if (!ctx->use[method])
+              continue;
+            BenchFrame *f = &ctx->frames[method][i];
+            f->path_frame = ctx->path_frames[i];
+            if (method == BENCH_ORACLE)
+              oracle_set (ctx, i, set);   /* no culling cost: the truth came from the untimed pass */
+            guint64 t0 = tool_now_ns ();
+            if (method != BENCH_ORACLE)
+              pl_culler_run (ctx->culler, (PlCullMethod) method, &ctx->views[i], set, NULL);
+            guint64 t1 = tool_now_ns ();
+            bench_draw_frame (ctx, i, set, f);
+            double *ts = t + ((gsize) method * 4) * repeat;
+            ts[r] = (double) ((t1 - t0) + f->render_ns);
+            ts[repeat + r] = (double) f->render_ns;
+            ts[2 * repeat + r] = method == BENCH_ORACLE ? 0 : (double) set->stats.ns;
+            ts[3 * repeat + r] = (double) f->render_cpu_ns;
+            f->cells_visited = set->stats.cells_visited;
+            f->objects_drawn = set->stats.objects_accepted;
+            f->triangles_drawn = set->stats.triangles_drawn;
+          }
+      for (guint method = 0; method < BENCH_N_METHODS; method++)
+        {
+          if (!ctx->use[method])
+            continue;
+          BenchFrame *f = &ctx->frames[method][i];
+          double *ts = t + ((gsize) method * 4) * repeat;
+          f->frame_ns = (guint64) bench_median (ts, repeat);
+          f->render_ns = (guint64) bench_median (ts + repeat, repeat);
+          f->cull_ns = (guint64) bench_median (ts + 2 * repeat, repeat);
+          f->render_cpu_ns = (guint64) bench_median (ts + 3 * repeat, repeat);
+          /* A median frame is never shorter than its median render. */
+          f->frame_ns = MAX (f->frame_ns, f->render_ns);
+        }
       bench_progress_step (&p, i + 1);
     }
   bench_progress_end (&p);
+  g_free (t);
 }
 
 /* ---- setup and teardown ---- */
@@ -414,9 +458,9 @@ tool_bench_render (const BenchRenderArgs *args)
     ctx.options.shadow_maps = ctx.options.floor_reflection = FALSE;
   if (!parse_methods (args->methods, ctx.use))
     return 2;
-  if (args->frames < 0)
+  if (args->frames < 0 || args->repeat < 1)
     {
-      g_printerr ("portolan-tool bench: --frames must be at least 1\n");
+      g_printerr ("portolan-tool bench: --frames and --repeat must be at least 1\n");
       return 2;
     }
 #ifndef PL_HAVE_DRAW
@@ -450,9 +494,7 @@ tool_bench_render (const BenchRenderArgs *args)
   if (ctx.id_pass != NULL && !truth_pass (&ctx, &set))
     goto out;
   bench_warm_up (&ctx, -1, BENCH_WARMUP_GLOBAL, &set);
-  for (guint m = 0; m < BENCH_N_METHODS; m++)
-    if (ctx.use[m])
-      run_tour (&ctx, m, &set);
+  run_tours (&ctx, &set);
   bench_summarize_all (&ctx);
   if (args->csv_file != NULL && !bench_write_csv (&ctx))
     goto out;

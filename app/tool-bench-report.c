@@ -89,6 +89,8 @@ typedef struct {
   gboolean have_dv_pvs;
   guint    dv_more_objects_frames[2];    /* frames where dv-object / dv-polygon draws more objects than pvs+vfc */
   guint    dv_fewer_objects_frames[2];   /* ... strictly fewer */
+  guint    dv_tight_ties[2];             /* ties where DV draws exactly the visible objects (with the truth) */
+  guint    dv_faster_frames[2];          /* frames where DV's frame time is below pvs+vfc's */
   gboolean dv_ran[2];
   double   best_speedup, best_oracle_ratio, best_culled_pct;
   guint    best_speedup_method, best_oracle_method, best_culled_method;
@@ -113,7 +115,11 @@ compute_claims (const BenchCtx *ctx, BenchClaims *c)
       for (guint i = 0; pvs != NULL && i < ctx->n_frames; i++)
         {
           c->dv_more_objects_frames[k] += ctx->frames[m][i].objects_drawn > pvs[i].objects_drawn;
-          c->dv_fewer_objects_frames[k] += ctx->frames[m][i].objects_drawn < pvs[i].objects_drawn;
+          const BenchFrame *f = &ctx->frames[m][i];
+          c->dv_fewer_objects_frames[k] += f->objects_drawn < pvs[i].objects_drawn;
+          c->dv_tight_ties[k] += ctx->have_truth && f->objects_drawn == pvs[i].objects_drawn
+                                 && f->drawn_objects_truth == f->visible_objects;
+          c->dv_faster_frames[k] += f->frame_ns < pvs[i].frame_ns;
         }
       if (isfinite (s->speedup_vs_none) && !(s->speedup_vs_none <= c->best_speedup))
         c->best_speedup = s->speedup_vs_none, c->best_speedup_method = m;
@@ -145,7 +151,7 @@ to_json (const BenchCtx *ctx, const PlPvs *pvs, const BenchClaims *c)
   cJSON_AddStringToObject (o, "scene", a->scene_file);
   cJSON_AddStringToObject (o, "path", a->path_file);
   cJSON_AddNumberToObject (o, "frames", ctx->n_frames);
-  cJSON_AddNumberToObject (o, "repeat", 1);
+  cJSON_AddNumberToObject (o, "repeat", ctx->args->repeat);
   cJSON_AddNumberToObject (o, "triangles_total", ctx->total_triangles);
   if (pvs != NULL)
     {
@@ -193,7 +199,11 @@ to_json (const BenchCtx *ctx, const PlPvs *pvs, const BenchClaims *c)
       {
         g_autofree char *more = g_strdup_printf ("%s_more_objects_than_pvs_frames", k ? "dv_polygon" : "dv_object");
         g_autofree char *fps = g_strdup_printf ("%s_mean_fps_over_pvs", k ? "dv_polygon" : "dv_object");
+        g_autofree char *fewer = g_strdup_printf ("%s_fewer_objects_than_pvs_frames", k ? "dv_polygon" : "dv_object");
+        g_autofree char *faster = g_strdup_printf ("%s_faster_than_pvs_frames", k ? "dv_polygon" : "dv_object");
         cJSON_AddNumberToObject (cl, more, c->dv_more_objects_frames[k]);
+        cJSON_AddNumberToObject (cl, fewer, c->dv_fewer_objects_frames[k]);
+        cJSON_AddNumberToObject (cl, faster, c->dv_faster_frames[k]);
         json_number (cl, fps, ctx->summary[dv_methods[k]].mean_fps / ctx->summary[PL_CULL_PVS_VFC].mean_fps);
       }
   json_number (cl, "best_dv_speedup_vs_none", c->best_speedup);
@@ -221,11 +231,14 @@ print_claims (const BenchCtx *ctx, const BenchClaims *c)
         if (!c->dv_ran[k])
           continue;
         PlCullMethod m = dv_methods[k];
-        g_print ("  %s against pvs+vfc: more objects on %u of %u frames, fewer on %u (%s); "
-                 "mean fps %.1f against %.1f (%s)\n",
-                 pl_cull_method_name (m), c->dv_more_objects_frames[k], ctx->n_frames, c->dv_fewer_objects_frames[k],
+        guint ties = ctx->n_frames - c->dv_more_objects_frames[k] - c->dv_fewer_objects_frames[k];
+        g_print ("  %s against pvs+vfc: more objects on %u of %u frames, fewer on %u, as many on %u", pl_cull_method_name (m),
+                 c->dv_more_objects_frames[k], ctx->n_frames, c->dv_fewer_objects_frames[k], ties);
+        if (ctx->have_truth)
+          g_print (" (on %u of those DV draws exactly the visible objects)", c->dv_tight_ties[k]);
+        g_print (": %s\n    mean fps %.1f against %.1f (%s); faster on %u of %u frames\n",
                  verdict (c->dv_more_objects_frames[k] == 0), sum[m].mean_fps, sum[PL_CULL_PVS_VFC].mean_fps,
-                 verdict (sum[m].mean_fps > sum[PL_CULL_PVS_VFC].mean_fps));
+                 verdict (sum[m].mean_fps > sum[PL_CULL_PVS_VFC].mean_fps), c->dv_faster_frames[k], ctx->n_frames);
       }
   if (isfinite (c->best_speedup))
     g_print ("  frame rate against none: %s %.1fx (target >= 20x; paper 6.4x with DV alone, 20x with every speedup): %s\n",

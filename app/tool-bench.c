@@ -294,14 +294,15 @@ int
 tool_bench (int argc, char **argv)
 {
   gboolean json = FALSE, no_render = FALSE, scaling = FALSE, truth = FALSE, no_illumination = FALSE;
-  gint repeat = 5, views = 500, frames = 0;
+  gint repeat = 0, views = 500, frames = 0;   /* repeat 0: the mode's default (5 culling, 1 rendering) */
   g_autofree char *path_file = NULL, *methods = NULL, *sizes = NULL;
   g_autofree char *size = NULL, *lighting = NULL, *csv_file = NULL, *svg_dir = NULL;
   GOptionEntry entries[] = {
     { "path", 0, 0, G_OPTION_ARG_FILENAME, &path_file, "Walkthrough path to follow", "FILE" },
     { "no-render", 0, 0, G_OPTION_ARG_NONE, &no_render, "Cull only, draw nothing", NULL },
     { "methods", 0, 0, G_OPTION_ARG_STRING, &methods, "Comma-separated methods (default: all; rendering adds oracle)", "LIST" },
-    { "repeat", 0, 0, G_OPTION_ARG_INT, &repeat, "Timed runs of the path per method (default 5)", "N" },
+    { "repeat", 0, 0, G_OPTION_ARG_INT, &repeat,
+      "Timed runs of the path per method (default 5; rendering: draws per frame, default 1)", "N" },
     { "scaling", 0, 0, G_OPTION_ARG_NONE, &scaling, "DV per frame and PVS cost on growing grids", NULL },
     { "sizes", 0, 0, G_OPTION_ARG_STRING, &sizes, "Grid sizes in cells for --scaling (default 100,1000,10000)", "LIST" },
     { "views", 0, 0, G_OPTION_ARG_INT, &views, "Random views per grid for --scaling (default 500)", "N" },
@@ -321,7 +322,7 @@ tool_bench (int argc, char **argv)
                            "Rendering and culling benchmarks along a path, or culling on growing grids (--scaling).",
                            entries, &argc, &argv))
     return 2;
-  if (repeat < 1 || views < 1)
+  if (repeat < 0 || views < 1)
     {
       g_printerr ("portolan-tool bench: --repeat and --views must be at least 1\n");
       return 2;
@@ -336,8 +337,8 @@ tool_bench (int argc, char **argv)
   if (!no_render)
     {
 #ifdef PL_HAVE_RENDER
-      BenchRenderArgs args = { argv[1], path_file, methods, size, lighting, csv_file, svg_dir, frames, truth,
-                               no_illumination, json };
+      BenchRenderArgs args = { argv[1], path_file, methods, size, lighting, csv_file, svg_dir, frames,
+                               repeat ? repeat : 1, truth, no_illumination, json };
       return tool_bench_render (&args);
 #else
       g_printerr ("portolan-tool bench: rendering needs the renderer, which this build does not have; use --no-render\n");
@@ -350,5 +351,5 @@ tool_bench (int argc, char **argv)
                   "only apply when rendering\n");
       return 2;
     }
-  return bench_tour (argv[1], path_file, methods, (guint) repeat, json);
+  return bench_tour (argv[1], path_file, methods, repeat ? (guint) repeat : 5, json);
 }

@@ -18,6 +18,7 @@ typedef struct {
   const char *csv_file;    /* per-frame rows, NULL: none */
   const char *svg_dir;     /* charts, NULL: none */
   gint        frames;      /* frames spread over the path, <= 0: every frame */
+  gint        repeat;      /* draws of each frame per method (>= 1); the figures are their medians */
   gboolean    truth;       /* compare every frame with the pixel reference */
   gboolean    no_illumination;  /* draw without shadow maps and floor reflection */
   gboolean    json;

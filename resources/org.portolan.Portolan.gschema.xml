@@ -32,7 +32,7 @@
     <key name="side-panel-visible" type="b">
       <default>true</default>
       <summary>Show the side panel</summary>
-      <description>Statistics, the potential visible set, editing tools and the furniture catalog beside the views.</description>
+      <description>Statistics, teaching mode, the editing tools and the furniture catalog beside the views.</description>
     </key>
     <key name="side-panel-width" type="i">
       <range min="0" max="4000"/>
@@ -40,9 +40,19 @@
       <summary>Width of the side panel</summary>
       <description>In pixels.</description>
     </key>
+    <key name="side-page" type="s">
+      <choices>
+        <choice value="statistics"/>
+        <choice value="teaching"/>
+        <choice value="editing"/>
+      </choices>
+      <default>'statistics'</default>
+      <summary>Page of the side panel</summary>
+      <description>What the side panel shows: the statistics, teaching mode or the editing tools and furniture catalog.</description>
+    </key>
     <key name="plan-position" type="i">
       <range min="0" max="8000"/>
-      <default>480</default>
+      <default>700</default>
       <summary>Width of the plan view</summary>
       <description>Position of the divider between the plan view and the 3D view, in pixels.</description>
     </key>

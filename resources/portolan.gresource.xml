@@ -7,6 +7,7 @@
     <file preprocess="xml-stripblanks" alias="ui/pl-window.ui">pl-window.ui</file>
     <file preprocess="xml-stripblanks" alias="ui/pl-preferences.ui">pl-preferences.ui</file>
     <file preprocess="xml-stripblanks" alias="ui/pl-shortcuts.ui">pl-shortcuts.ui</file>
+    <file>style.css</file>
     <file preprocess="xml-stripblanks" alias="icons/scalable/apps/org.portolan.Portolan.svg">icons/hicolor/scalable/apps/org.portolan.Portolan.svg</file>
     <file preprocess="xml-stripblanks" alias="icons/symbolic/apps/org.portolan.Portolan-symbolic.svg">icons/hicolor/symbolic/apps/org.portolan.Portolan-symbolic.svg</file>
   </gresource>

@@ -93,3 +93,8 @@ if is_variable('portolan_ui_dep')
   test('ui-plan', executable('test-ui-plan', 'test-ui-plan.c', dependencies: ui_test_deps, c_args: ui_test_args),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif
+# ui shell tests: side panel pages, plan width, shortcuts window, benchmark mode (runs app/portolan)
+if is_variable('portolan_ui_dep')
+  test('ui-shell', executable('test-ui-shell', 'test-ui-shell.c', dependencies: ui_test_deps, c_args: ui_test_args),
+       env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
+endif

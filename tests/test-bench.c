@@ -123,7 +123,7 @@ test_json (void)
   number (claims, "best_dv_speedup_vs_none");
   number (claims, "best_dv_frame_time_vs_oracle");
   /* Progress went to stderr, plain: stderr is a pipe, not a terminal. */
-  g_assert_nonnull (strstr (err, "bench: tour, dv-polygon"));
+  g_assert_nonnull (strstr (err, "bench: tours, 7 methods taking turns: done in "));
   g_assert_null (strchr (err, '\033'));
   cJSON_Delete (o);
 }
@@ -150,7 +150,7 @@ test_csv_and_charts (void)
   g_autofree char *charts = g_build_filename (dir, "charts", NULL);
   const char *args[] = { "bench", scene, "--path", path, "--frames", "3", "--size", "48x40",
                          "--methods", "none,vfc-box,vfc-circle,dv-object,dv-polygon,oracle",
-                         "--lighting", "sw", "--csv", csv, "--svg", charts, NULL };
+                         "--lighting", "sw", "--repeat", "2", "--csv", csv, "--svg", charts, NULL };
   g_autofree char *out = NULL, *err = NULL;
   g_assert_cmpint (run_tool (args, &out, &err), ==, 0);
   /* The human table names every method that ran, and the claims. */

@@ -15,11 +15,14 @@ ui_sources = files(
   'pl-window-edit.c',
   'pl-window-files.c',
 )
+# the benchmark mode (portolan --benchmark-tour)
+ui_sources += files('pl-benchmark.c', 'pl-benchmark-door.c', 'pl-benchmark-report.c')
 # the plan view, statistics and teaching mode (cairo painters from core/draw)
 ui_sources += files('pl-plan-view.c', 'pl-plan-view-controls.c', 'pl-plan-view-input.c', 'pl-stats-panel.c', 'pl-stats-panel-build.c', 'pl-teaching-panel.c', 'pl-teaching-steps.c')
 
 ui_deps = [gtk_dep, portolan_render_dep, portolan_dep]
 ui_deps += [portolan_draw_dep]
+ui_deps += [cjson_dep]
 ui_inc = include_directories('.')
 
 libportolan_ui = static_library('portolan-ui', ui_sources, app_resources,

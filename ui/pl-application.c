@@ -2,16 +2,28 @@
 #define G_LOG_DOMAIN "pl-application"
 #include "config.h"
 
+#include <stdio.h>
 #include <glib/gi18n.h>
+/* g_memory_settings_backend_new() */
+#define G_SETTINGS_ENABLE_BACKEND
+#include <gio/gsettingsbackend.h>
 
 #include "pl-application.h"
 #include "pl-window.h"
 #include "pl-preferences.h"
+#include "pl-benchmark.h"
 #include "pl-app-resources.h"
 
 struct _PlApplication {
   GtkApplication parent_instance;
   GtkWindow     *preferences;
+
+  /* portolan --benchmark-tour[=REPORT] */
+  gboolean       benchmark;
+  char          *benchmark_report;   /* where the JSON goes; NULL: nowhere, "-": standard output */
+  PlBenchmarkOptions benchmark_options;
+  PlBenchmark   *bench;
+  int            exit_status;
 };
 
 G_DEFINE_FINAL_TYPE (PlApplication, pl_application, GTK_TYPE_APPLICATION)
@@ -44,7 +56,11 @@ pl_settings_new (void)
   if (schema == NULL)
     g_error ("The settings schema %s is installed neither in the system nor in %s", APPLICATION_ID,
              PL_SCHEMA_BUILD_DIR);
-  GSettings *settings = g_settings_new_full (schema, NULL, NULL);
+  /* A benchmark run leaves the user's settings alone: its own live in memory. */
+  GApplication *app = g_application_get_default ();
+  gboolean benchmark = PL_IS_APPLICATION (app) && PL_APPLICATION (app)->benchmark;
+  g_autoptr (GSettingsBackend) memory = benchmark ? g_memory_settings_backend_new () : NULL;
+  GSettings *settings = g_settings_new_full (schema, memory, NULL);
   g_settings_schema_unref (schema);
   return settings;
 }
@@ -57,16 +73,65 @@ new_window (PlApplication *self)
   return window;
 }
 
+/* ---- benchmark mode ---- */
+
+static void
+on_benchmark_finished (PlBenchmark *bench, gpointer data)
+{
+  PlApplication *self = data;
+  g_autofree char *text = pl_benchmark_report_text (bench);
+  g_autofree char *json = pl_benchmark_report_json (bench);
+  if (g_strcmp0 (self->benchmark_report, "-") == 0)
+    g_print ("%s\n", json);
+  else
+    {
+      g_print ("%s", text);
+      if (self->benchmark_report != NULL)
+        {
+          g_autoptr (GError) error = NULL;
+          g_autofree char *line = g_strconcat (json, "\n", NULL);
+          if (!g_file_set_contents (self->benchmark_report, line, -1, &error))
+            {
+              g_printerr ("portolan: %s\n", error->message);
+              self->exit_status = 1;
+            }
+        }
+    }
+  if (pl_benchmark_get_error (bench) != NULL)
+    {
+      g_printerr ("portolan: benchmark failed: %s\n", pl_benchmark_get_error (bench));
+      self->exit_status = 1;
+    }
+  g_application_quit (G_APPLICATION (self));
+}
+
+/* Measures `window` instead of letting the user work in it. */
+static void
+start_benchmark (PlApplication *self, PlWindow *window)
+{
+  self->bench = pl_benchmark_new (window, &self->benchmark_options);
+  g_signal_connect (self->bench, "finished", G_CALLBACK (on_benchmark_finished), self);
+  pl_benchmark_start (self->bench);
+}
+
 static void
 pl_application_activate (GApplication *app)
 {
+  PlApplication *self = PL_APPLICATION (app);
   GtkWindow *active = gtk_application_get_active_window (GTK_APPLICATION (app));
   if (active != NULL)
     {
       gtk_window_present (active);
       return;
     }
-  PlWindow *window = new_window (PL_APPLICATION (app));
+  PlWindow *window = new_window (self);
+  if (self->benchmark)
+    {
+      pl_window_set_benchmark_mode (window, TRUE);
+      pl_window_open_default (window);
+      start_benchmark (self, window);
+      return;
+    }
   pl_window_open_default (window);
   pl_window_offer_recovery (window);
 }
@@ -74,6 +139,16 @@ pl_application_activate (GApplication *app)
 static void
 pl_application_open (GApplication *app, GFile **files, int n_files, const char *hint)
 {
+  PlApplication *self = PL_APPLICATION (app);
+  if (self->benchmark && n_files > 0)
+    {
+      /* The first file's tour is measured. */
+      PlWindow *window = new_window (self);
+      pl_window_set_benchmark_mode (window, TRUE);
+      pl_window_open (window, files[0]);
+      start_benchmark (self, window);
+      return;
+    }
   for (int i = 0; i < n_files; i++)
     {
       PlWindow *window = new_window (PL_APPLICATION (app));
@@ -136,6 +211,8 @@ preferences_action (GSimpleAction *action, GVariant *param, gpointer data)
 static void
 shortcuts_action (GSimpleAction *action, GVariant *param, gpointer data)
 {
+  /* The gestures' icons are GThemedIcons built by the builder. */
+  g_type_ensure (G_TYPE_THEMED_ICON);
   g_autoptr (GtkBuilder) builder = gtk_builder_new_from_resource ("/org/portolan/Portolan/ui/pl-shortcuts.ui");
   GtkWindow *window = GTK_WINDOW (gtk_builder_get_object (builder, "shortcuts"));
   gtk_window_set_transient_for (window, gtk_application_get_active_window (GTK_APPLICATION (data)));
@@ -162,37 +239,116 @@ pl_application_startup (GApplication *app)
   for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
     gtk_application_set_accels_for_action (GTK_APPLICATION (app), accels[i].action, accels[i].accels);
   gtk_window_set_default_icon_name (APPLICATION_ID);
+  /* The application's own style sheet (GtkApplication loads none by itself). */
+  GdkDisplay *display = gdk_display_get_default ();
+  if (display != NULL)
+    {
+      g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
+      gtk_css_provider_load_from_resource (css, "/org/portolan/Portolan/style.css");
+      gtk_style_context_add_provider_for_display (display, GTK_STYLE_PROVIDER (css),
+                                                  GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
+    }
+}
+
+static void
+pl_application_finalize (GObject *object)
+{
+  PlApplication *self = PL_APPLICATION (object);
+  g_clear_object (&self->bench);
+  g_free (self->benchmark_report);
+  G_OBJECT_CLASS (pl_application_parent_class)->finalize (object);
 }
 
 static void
 pl_application_class_init (PlApplicationClass *klass)
 {
   GApplicationClass *app_class = G_APPLICATION_CLASS (klass);
+  G_OBJECT_CLASS (klass)->finalize = pl_application_finalize;
   app_class->activate = pl_application_activate;
   app_class->open = pl_application_open;
   app_class->startup = pl_application_startup;
+}
+
+/* --benchmark-tour takes an optional REPORT, which only a callback option
+ * can: the option group has no data of its own, so the callback finds the
+ * application as the process's default. */
+static gboolean
+on_benchmark_option (const char *name, const char *value, gpointer data, GError **error)
+{
+  GApplication *app = g_application_get_default ();
+  if (!PL_IS_APPLICATION (app))
+    return FALSE;
+  PlApplication *self = PL_APPLICATION (app);
+  self->benchmark = TRUE;
+  g_free (self->benchmark_report);
+  self->benchmark_report = value && value[0] ? g_strdup (value) : NULL;
+  return TRUE;
 }
 
 static void
 pl_application_init (PlApplication *self)
 {
   pl_ui_register_resources ();
+  pl_benchmark_options_init (&self->benchmark_options);
   static const GOptionEntry options[] = {
     { "version", 'v', 0, G_OPTION_ARG_NONE, NULL, N_("Print the version and exit"), NULL },
+    { "benchmark-tour", 0, G_OPTION_FLAG_OPTIONAL_ARG, G_OPTION_ARG_CALLBACK, (gpointer) on_benchmark_option,
+      N_("Measure the application on the scene's tour and quit (a 1280×720 3D view, a door closed half way, "
+         "then idle); REPORT also gets the figures as JSON (- for standard output)"), N_("[REPORT]") },
+    { "benchmark-seconds", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+      N_("With --benchmark-tour: stop the tour after SECONDS (default: play it to its end)"), N_("SECONDS") },
+    { "benchmark-speed", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+      N_("With --benchmark-tour: play the tour FACTOR times faster than real time (default 1)"), N_("FACTOR") },
+    { "benchmark-idle", 0, 0, G_OPTION_ARG_DOUBLE, NULL,
+      N_("With --benchmark-tour: seconds of idle CPU time measured after the tour (default 5)"), N_("SECONDS") },
+    { "benchmark-size", 0, 0, G_OPTION_ARG_STRING, NULL,
+      N_("With --benchmark-tour: the size of the 3D view (default 1280x720)"), N_("WIDTHxHEIGHT") },
+    { "benchmark-no-illumination", 0, 0, G_OPTION_ARG_NONE, NULL,
+      N_("With --benchmark-tour: turn the illumination textures off, as the preferences can"), NULL },
     { NULL }
   };
   g_application_add_main_option_entries (G_APPLICATION (self), options);
+  g_application_set_option_context_parameter_string (G_APPLICATION (self), _("[FILE]"));
 }
 
 static int
 on_handle_local_options (GApplication *app, GVariantDict *options, gpointer data)
 {
+  PlApplication *self = PL_APPLICATION (app);
   if (g_variant_dict_contains (options, "version"))
     {
       g_print ("portolan %s\n", PACKAGE_VERSION);
       return 0;
     }
+  PlBenchmarkOptions *o = &self->benchmark_options;
+  g_variant_dict_lookup (options, "benchmark-seconds", "d", &o->tour_seconds);
+  g_variant_dict_lookup (options, "benchmark-speed", "d", &o->speed);
+  g_variant_dict_lookup (options, "benchmark-idle", "d", &o->idle_seconds);
+  if (g_variant_dict_contains (options, "benchmark-no-illumination"))
+    o->illumination = FALSE;
+  const char *size = NULL;
+  if (g_variant_dict_lookup (options, "benchmark-size", "&s", &size) &&
+      (sscanf (size, "%ux%u", &o->width, &o->height) != 2 || o->width < 16 || o->height < 16 ||
+       o->width > 8192 || o->height > 8192))
+    {
+      g_printerr ("portolan: --benchmark-size is WIDTHxHEIGHT, 16 to 8192 pixels each\n");
+      return 2;
+    }
+  if (o->tour_seconds < 0 || o->speed <= 0 || o->idle_seconds <= 0)
+    {
+      g_printerr ("portolan: --benchmark-seconds must be >= 0, --benchmark-speed and --benchmark-idle > 0\n");
+      return 2;
+    }
+  /* A measurement runs in a process of its own, beside a running Portolan. */
+  if (self->benchmark)
+    g_application_set_flags (app, g_application_get_flags (app) | G_APPLICATION_NON_UNIQUE);
   return -1;
+}
+
+int
+pl_application_get_exit_status (PlApplication *self)
+{
+  return self->exit_status;
 }
 
 PlApplication *

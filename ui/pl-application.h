@@ -3,7 +3,9 @@
  *
  * Started with no file it opens the bundled department building; with files
  * it opens each in a window. After a session that did not end cleanly it
- * offers the autosaved changes back. */
+ * offers the autosaved changes back. With --benchmark-tour[=REPORT] it
+ * measures itself on the department (or the first file) instead and quits
+ * (pl-benchmark.h; the options are listed by `portolan --help`). */
 #pragma once
 
 #include <gtk/gtk.h>
@@ -14,6 +16,10 @@ G_BEGIN_DECLS
 G_DECLARE_FINAL_TYPE (PlApplication, pl_application, PL, APPLICATION, GtkApplication)
 
 PlApplication *pl_application_new (void);
+/* What main() should return besides g_application_run()'s own status:
+ * 1 when a benchmark run (--benchmark-tour) failed or its report could not
+ * be written, else 0. */
+int            pl_application_get_exit_status (PlApplication *app);
 
 /* The application's settings (org.portolan.Portolan). Running uninstalled,
  * the schema compiled in the build tree is used when none is installed. */

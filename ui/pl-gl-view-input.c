@@ -47,8 +47,10 @@ pl_gl_view_get_view (PlGlView *self, PlView *out)
   out->eye = current_eye (self);
   out->yaw = self->yaw;
   out->pitch = self->pitch;
-  out->fov = self->fov;
   out->aspect = (double) w / h;
+  /* The field of view is horizontal. A view taller than wide keeps it
+   * vertically instead, so a narrow pane is not stretched top to bottom. */
+  out->fov = out->aspect < 1 ? 2 * atan (tan (self->fov / 2) * out->aspect) : self->fov;
   out->near = 0.05;
   out->far = 500.0;
   out->storey = self->walker.storey;
@@ -169,7 +171,10 @@ pl_gl_view_set_playing (PlGlView *self, gboolean playing)
   return playing == wanted;
 }
 
-/* Shows the tour frame due at `now`; FALSE once past the end. */
+/* Shows the tour as it is at `now`: the camera between the path's two
+ * frames around that moment, so it moves at the frame clock's rate rather
+ * than jumping at the path's (about 7 frames a second for the department).
+ * FALSE once past the end. */
 static gboolean
 tour_step (PlGlView *self, gint64 now)
 {
@@ -180,19 +185,29 @@ tour_step (PlGlView *self, gint64 now)
   if (self->tour_start_us < 0)
     self->tour_start_us = now;
   double duration = tour->keys.v[tour->keys.n - 1].t - tour->keys.v[0].t;
-  double elapsed = (now - self->tour_start_us) / 1e6;
+  double elapsed = (now - self->tour_start_us) / 1e6 * self->tour_speed;
   guint last = tour->frames > 0 ? tour->frames - 1 : 0;
-  guint frame = duration > 0 ? (guint) MIN (floor (elapsed / duration * last + 0.5), (double) last) : last;
-  PlVec3 eye;
-  double yaw, pitch;
-  pl_path_sample (tour, frame, &eye, &yaw, &pitch);
+  double x = duration > 0 ? MIN (elapsed / duration * last, (double) last) : last;
+  guint f0 = (guint) floor (x), f1 = MIN (f0 + 1, last);
+  double u = x - f0;
+  PlVec3 e0, e1;
+  double yaw0, yaw1, pitch0, pitch1;
+  pl_path_sample (tour, f0, &e0, &yaw0, &pitch0);
+  pl_path_sample (tour, f1, &e1, &yaw1, &pitch1);
+  PlVec3 eye = pl_vec3_add (e0, pl_vec3_scale (pl_vec3_sub (e1, e0), u));
   self->tour_eye = eye;
-  self->yaw = yaw;
-  self->pitch = pitch;
-  self->tour_frame = (gint) frame;
+  self->yaw = remainder (yaw0 + remainder (yaw1 - yaw0, 2 * G_PI) * u, 2 * G_PI);
+  self->pitch = pitch0 + (pitch1 - pitch0) * u;
+  self->tour_frame = (gint) MIN (floor (x + 0.5), (double) last);
   pl_walker_place_eye (&self->walker, scene, eye);
   _pl_gl_view_camera_changed (self);
-  return frame < last && duration > 0;
+  return x < last && duration > 0;
+}
+
+void
+pl_gl_view_set_tour_speed (PlGlView *self, double speed)
+{
+  self->tour_speed = speed > 0 ? speed : 1.0;
 }
 
 /* ---- frame clock ---- */

@@ -26,6 +26,8 @@ struct _PlGlView {
 
   PlCullMethod  method;
   char         *tool;
+  gboolean      benchmark;         /* glFinish() after each frame, timed */
+  char         *gl_renderer;
   PlVisibleSet  set;
   gboolean      have_set;
   PlGlFrame     frame;
@@ -50,6 +52,7 @@ struct _PlGlView {
   gboolean      playing;
   gint64        tour_start_us;
   gint          tour_frame;
+  double        tour_speed;        /* 1: real time */
 };
 
 /* Emitted and notified by pl-gl-view.c, which owns the signals and properties. */

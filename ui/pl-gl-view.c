@@ -116,6 +116,14 @@ pl_gl_view_set_tool (PlGlView *self, const char *tool)
   gtk_widget_set_cursor_from_name (GTK_WIDGET (self), g_strcmp0 (self->tool, "select") == 0 ? NULL : "crosshair");
 }
 
+void
+pl_gl_view_set_benchmark (PlGlView *self, gboolean benchmark)
+{
+  self->benchmark = !!benchmark;
+}
+
+const char *pl_gl_view_get_gl_renderer (PlGlView *self) { return self->gl_renderer; }
+
 const PlVisibleSet *pl_gl_view_get_visible_set (PlGlView *self) { return self->have_set ? &self->set : NULL; }
 const PlGlFrame *pl_gl_view_get_last_frame (PlGlView *self) { return self->frame_count ? &self->frame : NULL; }
 guint pl_gl_view_get_frame_count (PlGlView *self) { return self->frame_count; }
@@ -174,6 +182,8 @@ pl_gl_view_realize (GtkWidget *widget)
   gtk_gl_area_make_current (GTK_GL_AREA (self));
   if (gtk_gl_area_get_error (GTK_GL_AREA (self)) != NULL)
     return;
+  g_free (self->gl_renderer);
+  self->gl_renderer = g_strdup ((const char *) glGetString (GL_RENDERER));
   ensure_renderer (self);
 }
 
@@ -228,16 +238,26 @@ pl_gl_view_render (GtkGLArea *area, GdkGLContext *context)
   PlRenderStats rstats;
   pl_renderer_draw (self->renderer, &view, &self->set, w, h, &rstats);
   gint64 t1 = g_get_monotonic_time ();
+  gint64 t2 = t1;
+  if (self->benchmark)
+    {
+      /* Only when measuring: the frame's GL work, done before GTK composites it. */
+      glFinish ();
+      t2 = g_get_monotonic_time ();
+    }
 
   self->frame.method = self->method;
   self->frame.cull = self->set.stats;
   self->frame.render = rstats;
   self->frame.cpu_ns = (guint64) (t1 - t0) * 1000;
+  self->frame.finish_ns = (guint64) (t2 - t1) * 1000;
+  self->frame.end_us = t2;
   self->frame.interval_ms = self->last_frame_us > 0 ? (t0 - self->last_frame_us) / 1000.0 : 0.0;
   self->frame.tour_frame = self->playing ? self->tour_frame : -1;
   self->frame.storey = view.storey;
   self->last_frame_us = t0;
   self->frame_count++;
+  self->frame.serial = self->frame_count;
   /* Handlers change widgets (labels, plots): not while GTK paints, so the
    * frames are handed out right after, in order. */
   g_array_append_val (self->pending_frames, self->frame);
@@ -268,6 +288,7 @@ pl_gl_view_finalize (GObject *object)
   g_array_unref (self->pending_doors);
   g_array_unref (self->pending_frames);
   g_free (self->tool);
+  g_free (self->gl_renderer);
   G_OBJECT_CLASS (pl_gl_view_parent_class)->finalize (object);
 }
 
@@ -343,6 +364,7 @@ pl_gl_view_init (PlGlView *self)
   self->tool = g_strdup ("select");
   self->fov = DEFAULT_FOV;
   self->tour_frame = -1;
+  self->tour_speed = 1.0;
   self->renderer_generation = G_MAXUINT;
 
   _pl_gl_view_init_input (self);

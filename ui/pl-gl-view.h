@@ -28,9 +28,12 @@ typedef struct {
   PlCullStats   cull;         /* the culler's statistics (triangles_drawn filled) */
   PlRenderStats render;
   guint64       cpu_ns;       /* cull plus draw submission on the CPU */
+  guint64       finish_ns;    /* benchmark mode: glFinish() after the draw; 0 otherwise */
   double        interval_ms;  /* since the previous frame; 0 for the first */
   gint          tour_frame;   /* the tour frame shown, -1 when walking */
   guint         storey;
+  guint         serial;       /* pl_gl_view_get_frame_count() once this frame was drawn */
+  gint64        end_us;       /* monotonic time the frame's GL work was submitted (finished, in benchmark mode) */
 } PlGlFrame;
 
 GtkWidget          *pl_gl_view_new            (void);
@@ -57,12 +60,22 @@ gboolean            pl_gl_view_walk           (PlGlView *view, double forward, d
 gboolean            pl_gl_view_get_playing    (PlGlView *view);
 /* Starts or stops the tour; FALSE when there is no tour to play. */
 gboolean            pl_gl_view_set_playing    (PlGlView *view, gboolean playing);
+/* How many times faster than real time the tour plays (1 by default;
+ * values <= 0 mean 1). Takes effect from the next frame. */
+void                pl_gl_view_set_tour_speed (PlGlView *view, double speed);
 
 /* The set drawn in the last frame (NULL before the first) and its frame. */
 const PlVisibleSet *pl_gl_view_get_visible_set (PlGlView *view);
 const PlGlFrame    *pl_gl_view_get_last_frame (PlGlView *view);
 /* Frames rendered so far (tests wait on it). */
 guint               pl_gl_view_get_frame_count (PlGlView *view);
+/* Benchmark mode: every frame waits for the GL to finish (glFinish) and
+ * reports that time as finish_ns, so a frame's GPU work is measured with it.
+ * Off by default: a normal frame never waits. */
+void                pl_gl_view_set_benchmark  (PlGlView *view, gboolean benchmark);
+/* GL_RENDERER of the view's context ("llvmpipe (LLVM 15.0.6, 256 bits)"),
+ * NULL before it is realized. */
+const char         *pl_gl_view_get_gl_renderer (PlGlView *view);
 /* The ray through widget point (x, y): eye and direction in world space. */
 void                pl_gl_view_ray            (PlGlView *view, double x, double y, PlVec3 *eye, PlVec3 *dir);
 

@@ -47,16 +47,12 @@ _pl_plan_view_invalidate (PlPlanView *self)
   gtk_widget_queue_draw (GTK_WIDGET (self));
 }
 
-
-
 static void
 on_settings_notify (GObject *settings, GParamSpec *pspec, gpointer data)
 {
   if (_pl_plan_view_update_style (PL_PLAN_VIEW (data)))
     _pl_plan_view_schedule_sync (PL_PLAN_VIEW (data));
 }
-
-
 
 void
 pl_plan_view_set_storey (PlPlanView *self, guint storey)
@@ -145,9 +141,6 @@ _pl_plan_view_pan (PlPlanView *self, double dx, double dy)
 }
 
 /* ---- results ---- */
-
-
-
 
 /* The culler's set for the 3D view's camera, DV's trace (from dv-object
  * when the method is not DV), and the PVS of the eye's cells. */
@@ -368,12 +361,6 @@ pl_plan_view_set_overlay (PlPlanView *self, PlPlanOverlay overlay)
 }
 
 PlPlanOverlay pl_plan_view_get_overlay (PlPlanView *self) { return self->overlay; }
-
-
-
-
-
-
 
 /* ---- actions ---- */
 

@@ -106,7 +106,7 @@ _pl_stats_panel_build (PlStatsPanel *self)
   ensure_css ();
   GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 6);
   gtk_widget_set_parent (box, GTK_WIDGET (self));
-  gtk_box_append (GTK_BOX (box), heading (_("Statistics")));
+  /* The page is called Statistics: the table starts with the two methods. */
 
   static const char *const row_names[N_ROWS] = {
     N_("Cells visited"), N_("Portals tested"), N_("Objects tested"), N_("Objects drawn"),
@@ -140,7 +140,8 @@ _pl_stats_panel_build (PlStatsPanel *self)
   gtk_box_append (GTK_BOX (box), grid);
 
   self->plot = gtk_drawing_area_new ();
-  gtk_drawing_area_set_content_height (GTK_DRAWING_AREA (self->plot), 120);
+  gtk_drawing_area_set_content_height (GTK_DRAWING_AREA (self->plot), 180);
+  gtk_widget_set_margin_top (self->plot, 6);
   gtk_drawing_area_set_draw_func (GTK_DRAWING_AREA (self->plot), draw_plot, self, NULL);
   gtk_widget_set_tooltip_text (self->plot, _("The last frames: triangles drawn by each method, and the CPU time of "
                                              "each frame by the method that drew it"));
@@ -159,45 +160,49 @@ _pl_stats_panel_build (PlStatsPanel *self)
   pl_chart_add_series (self->cpu_chart, _("PVS + VFC"), PL_CHART_LINES);
   pl_chart_add_series (self->cpu_chart, _("Other"), PL_CHART_LINES);
 
-  /* The PVS: memory, precompute time and state on one line, then the buttons. */
+  /* The PVS: its state beside the heading, its cost below, then the button
+   * (Compute or Recompute), and a progress bar and Cancel while it runs. */
   GtkWidget *pvs_head = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
-  gtk_widget_set_margin_top (pvs_head, 6);
+  gtk_widget_set_margin_top (pvs_head, 12);
   gtk_box_append (GTK_BOX (pvs_head), heading (_("Potential Visible Set")));
   self->pvs_state = cell_label ("—", 1, NULL);
   gtk_widget_set_hexpand (self->pvs_state, TRUE);
   gtk_box_append (GTK_BOX (pvs_head), self->pvs_state);
   gtk_box_append (GTK_BOX (box), pvs_head);
-  GtkWidget *pvs = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
-  self->pvs_memory = cell_label ("—", 0, "dim-label");
-  gtk_widget_set_tooltip_text (self->pvs_memory, _("Memory of the cell-to-cell and cell-to-object bitsets"));
-  self->pvs_time = cell_label ("—", 0, "dim-label");
-  gtk_widget_set_tooltip_text (self->pvs_time, _("Time the last precomputation took"));
-  gtk_widget_set_hexpand (self->pvs_time, TRUE);
-  gtk_box_append (GTK_BOX (pvs), self->pvs_memory);
-  gtk_box_append (GTK_BOX (pvs), self->pvs_time);
-  GtkWidget *recompute = gtk_button_new_with_mnemonic (_("_Recompute"));
-  gtk_actionable_set_action_name (GTK_ACTIONABLE (recompute), "win.recompute-pvs");
-  gtk_widget_set_tooltip_text (recompute, _("Precompute the potential visible set of every cell for the current "
-                                            "doors and furniture, on a worker thread"));
-  gtk_box_append (GTK_BOX (pvs), recompute);
-  GtkWidget *cancel = gtk_button_new_from_icon_name ("process-stop-symbolic");
-  gtk_actionable_set_action_name (GTK_ACTIONABLE (cancel), "win.cancel-pvs");
-  gtk_widget_set_tooltip_text (cancel, _("Cancel the precomputation"));
-  gtk_accessible_update_property (GTK_ACCESSIBLE (cancel), GTK_ACCESSIBLE_PROPERTY_LABEL, _("Cancel"), -1);
-  gtk_box_append (GTK_BOX (pvs), cancel);
-  gtk_box_append (GTK_BOX (box), pvs);
+  self->pvs_detail = cell_label ("", 0, "dim-label");
+  gtk_label_set_wrap (GTK_LABEL (self->pvs_detail), TRUE);
+  gtk_label_set_max_width_chars (GTK_LABEL (self->pvs_detail), 36);
+  gtk_widget_set_tooltip_text (self->pvs_detail, _("Memory of the cell-to-cell and cell-to-object bitsets, and the "
+                                                   "time the last precomputation took"));
+  gtk_box_append (GTK_BOX (box), self->pvs_detail);
   self->pvs_progress = gtk_progress_bar_new ();
   gtk_progress_bar_set_show_text (GTK_PROGRESS_BAR (self->pvs_progress), TRUE);
   gtk_widget_set_visible (self->pvs_progress, FALSE);
   gtk_box_append (GTK_BOX (box), self->pvs_progress);
+  GtkWidget *pvs = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
+  gtk_widget_set_halign (pvs, GTK_ALIGN_END);
+  self->pvs_cancel = gtk_button_new_with_mnemonic (_("_Cancel"));
+  gtk_actionable_set_action_name (GTK_ACTIONABLE (self->pvs_cancel), "win.cancel-pvs");
+  gtk_widget_set_tooltip_text (self->pvs_cancel, _("Cancel the precomputation"));
+  gtk_widget_set_visible (self->pvs_cancel, FALSE);
+  gtk_box_append (GTK_BOX (pvs), self->pvs_cancel);
+  self->pvs_button = gtk_button_new_with_mnemonic (_("_Compute"));
+  gtk_actionable_set_action_name (GTK_ACTIONABLE (self->pvs_button), "win.recompute-pvs");
+  gtk_widget_set_tooltip_text (self->pvs_button, _("Precompute the potential visible set of every cell for the current "
+                                                   "doors and furniture, on a worker thread"));
+  gtk_box_append (GTK_BOX (pvs), self->pvs_button);
+  gtk_box_append (GTK_BOX (box), pvs);
 
   /* The tour's recording. */
+  GtkWidget *rec_head = heading (_("Tour Recording"));
+  gtk_widget_set_margin_top (rec_head, 12);
+  gtk_box_append (GTK_BOX (box), rec_head);
   GtkWidget *rec = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
   self->recording_label = cell_label ("", 0, "dim-label");
   gtk_label_set_wrap (GTK_LABEL (self->recording_label), TRUE);
   gtk_widget_set_hexpand (self->recording_label, TRUE);
   gtk_box_append (GTK_BOX (rec), self->recording_label);
-  self->export_button = gtk_button_new_with_mnemonic (_("_Export CSV…"));
+  self->export_button = gtk_button_new_with_mnemonic (_("E_xport CSV…"));
   gtk_actionable_set_action_name (GTK_ACTIONABLE (self->export_button), "win.export-stats");
   gtk_widget_set_tooltip_text (self->export_button, _("Save the statistics of every recorded tour frame as CSV (Ctrl+E)"));
   gtk_widget_set_valign (self->export_button, GTK_ALIGN_CENTER);

@@ -54,8 +54,8 @@ struct _PlStatsPanel {
   GtkWidget    *cpu_value, *rate_value;
   GtkWidget    *plot;
   PlChart      *tri_chart, *cpu_chart;
-  GtkWidget    *pvs_memory, *pvs_time, *pvs_state;
-  GtkWidget    *pvs_progress;
+  GtkWidget    *pvs_state, *pvs_detail;
+  GtkWidget    *pvs_progress, *pvs_button, *pvs_cancel;
   GtkWidget    *recording_label;
   GtkWidget    *export_button;
   GtkFileChooserNative *chooser;

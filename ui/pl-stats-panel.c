@@ -13,7 +13,6 @@
 
 G_DEFINE_FINAL_TYPE (PlStatsPanel, pl_stats_panel, GTK_TYPE_WIDGET)
 
-
 /* ---- per frame ---- */
 
 static PlStatsPvsState
@@ -157,6 +156,7 @@ update_pvs (PlStatsPanel *self)
   const PlPvs *pvs = self->doc ? pl_document_get_pvs (self->doc) : NULL;
   gboolean computing = self->doc && pl_document_is_computing_pvs (self->doc);
   gtk_widget_set_visible (self->pvs_progress, computing);
+  gtk_widget_set_visible (self->pvs_cancel, computing);
   if (computing)
     {
       double f = pl_document_get_pvs_progress (self->doc);
@@ -164,23 +164,25 @@ update_pvs (PlStatsPanel *self)
       gtk_progress_bar_set_fraction (GTK_PROGRESS_BAR (self->pvs_progress), f);
       gtk_progress_bar_set_text (GTK_PROGRESS_BAR (self->pvs_progress), pct);
     }
+  gtk_button_set_label (GTK_BUTTON (self->pvs_button), pvs ? _("_Recompute") : _("_Compute"));
   if (pvs == NULL)
     {
-      set_text (self->pvs_memory, "");
-      set_text (self->pvs_time, "");
       set_text (self->pvs_state, computing ? _("Computing…") : _("Not computed"));
+      set_text (self->pvs_detail, computing ? _("On a worker thread; the views stay live.")
+                                            : _("Until it is, PVS + VFC culls by the view frustum alone."));
+      gtk_widget_remove_css_class (self->pvs_state, "warning");
       return;
     }
   g_autofree char *mem = g_format_size (pl_pvs_memory_bytes (pvs));
-  g_autofree char *secs = g_strdup_printf (_("computed in %.2f s"), pl_pvs_compute_ns (pvs) / 1e9);
-  set_text (self->pvs_memory, mem);
-  set_text (self->pvs_time, secs);
+  /* TRANSLATORS: "3.7 kB, computed in 0.02 s" */
+  g_autofree char *detail = g_strdup_printf (_("%s, computed in %.2f s"), mem, pl_pvs_compute_ns (pvs) / 1e9);
+  set_text (self->pvs_detail, detail);
   if (pl_document_pvs_is_stale (self->doc))
     {
       guint edits = pl_document_get_edits_since_pvs (self->doc);
-      g_autofree char *state = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "Stale: %u edit since", "Stale: %u edits since",
-                                                             edits), edits);
-      set_text (self->pvs_state, state);
+      g_autofree char *state = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE, "Stale: %u edit since",
+                                                             "Stale: %u edits since", edits), edits);
+      set_text (self->pvs_state, computing ? _("Stale; recomputing…") : state);
       gtk_widget_add_css_class (self->pvs_state, "warning");
     }
   else
@@ -270,8 +272,6 @@ schedule_plot (PlStatsPanel *self)
   self->plot_source = g_timeout_add (CLAMP (wait_ms, 0, PLOT_INTERVAL_MS), plot_timeout, self);
   g_source_set_name_by_id (self->plot_source, "[portolan] stats plot");
 }
-
-
 
 /* ---- export ---- */
 
@@ -403,10 +403,6 @@ pl_stats_panel_set_gl_view (PlStatsPanel *self, PlGlView *gl_view)
     g_signal_connect_object (gl_view, "frame", G_CALLBACK (on_frame), self, 0);
 }
 
-
-
-
-
 /* ---- object ---- */
 
 static void
@@ -480,12 +476,7 @@ pl_stats_panel_attach (PlWindow *window)
   g_set_weak_pointer (&self->window, GTK_WINDOW (window));
   const GActionEntry entries[] = { { "export-stats", export_action, NULL, NULL, NULL } };
   g_action_map_add_action_entries (G_ACTION_MAP (window), entries, G_N_ELEMENTS (entries), self);
-  GtkEventController *shortcuts = gtk_shortcut_controller_new ();
-  gtk_shortcut_controller_set_scope (GTK_SHORTCUT_CONTROLLER (shortcuts), GTK_SHORTCUT_SCOPE_MANAGED);
-  gtk_shortcut_controller_add_shortcut (GTK_SHORTCUT_CONTROLLER (shortcuts),
-                                        gtk_shortcut_new (gtk_shortcut_trigger_parse_string ("<Control>e"),
-                                                          gtk_named_action_new ("win.export-stats")));
-  gtk_widget_add_controller (GTK_WIDGET (self), shortcuts);
+  /* Ctrl+E is the window's (pl-window.c), whichever page is shown. */
   pl_stats_panel_set_document (self, pl_window_get_document (window));
   pl_stats_panel_set_gl_view (self, pl_window_get_gl_view (window));
   GtkBox *slot = pl_window_get_slot (window, "stats_slot");

@@ -10,19 +10,7 @@
 
 #include "pl-teaching-panel-private.h"
 
-
 G_DEFINE_FINAL_TYPE (PlTeachingPanel, pl_teaching_panel, GTK_TYPE_WIDGET)
-
-
-
-
-
-
-
-
-
-
-
 
 /* ---- state ---- */
 
@@ -54,6 +42,7 @@ show_step (PlTeachingPanel *self)
   if (!self->captured || n == 0)
     {
       gtk_label_set_label (GTK_LABEL (self->position_label), "");
+      gtk_widget_set_visible (self->position_label, FALSE);
       self->description = g_strdup (_("Capture a frame to step through how dynamic visibility finds what it draws: "
                                       "from the eye's cell through one portal after another, the view wedge "
                                       "narrowing at each."));
@@ -62,6 +51,7 @@ show_step (PlTeachingPanel *self)
     {
       g_autofree char *pos = g_strdup_printf (_("Step %d of %u"), self->step + 1, n);
       gtk_label_set_label (GTK_LABEL (self->position_label), pos);
+      gtk_widget_set_visible (self->position_label, TRUE);
       self->description = _pl_teaching_step_description (self, (guint) self->step);
       guint row = _pl_teaching_row_position (self, (guint) self->step);
       if (row != GTK_INVALID_LIST_POSITION && gtk_single_selection_get_selected (self->selection) != row)
@@ -221,8 +211,6 @@ pl_teaching_panel_set_plan_view (PlTeachingPanel *self, PlPlanView *plan)
   show_step (self);
 }
 
-
-
 /* ---- building ---- */
 
 static GtkWidget *
@@ -236,40 +224,45 @@ button (const char *icon, const char *label, const char *action, const char *too
   return b;
 }
 
+/* The panel fills its page of the side panel: a heading, the buttons, the
+ * current step in words, and the recursion tree taking the rest. */
 static void
 build (PlTeachingPanel *self)
 {
-  GtkWidget *expander = gtk_expander_new (NULL);
-  GtkWidget *title = gtk_label_new (_("Teaching Mode"));
-  gtk_widget_add_css_class (title, "heading");
-  gtk_expander_set_label_widget (GTK_EXPANDER (expander), title);
-  gtk_widget_set_tooltip_text (expander, _("Step through one frame of dynamic visibility, portal by portal"));
-  gtk_widget_set_parent (expander, GTK_WIDGET (self));
-
   GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 6);
-  gtk_widget_set_margin_top (box, 6);
-  gtk_expander_set_child (GTK_EXPANDER (expander), box);
+  gtk_widget_set_parent (box, GTK_WIDGET (self));
+  GtkWidget *title = gtk_label_new (_("Dynamic Visibility, Step by Step"));
+  gtk_widget_add_css_class (title, "heading");
+  gtk_label_set_xalign (GTK_LABEL (title), 0);
+  gtk_label_set_wrap (GTK_LABEL (title), TRUE);
+  gtk_box_append (GTK_BOX (box), title);
 
+  /* Capture and Done on the left, the steps on the right; where the
+   * steps are goes on its own line, so the row keeps its width. */
   GtkWidget *row = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
   gtk_box_append (GTK_BOX (row), button (NULL, _("C_apture"), "win.trace-capture",
                                          _("Record the current frame's dynamic visibility to step through it (Ctrl+T)")));
+  gtk_box_append (GTK_BOX (row), button (NULL, _("_Done"), "win.trace-release", _("Show the live frame again")));
   GtkWidget *nav = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 0);
   gtk_widget_add_css_class (nav, "linked");
+  gtk_widget_set_hexpand (nav, TRUE);
+  gtk_widget_set_halign (nav, GTK_ALIGN_END);
   gtk_box_append (GTK_BOX (nav), button ("go-previous-symbolic", NULL, "win.trace-prev", _("Previous step (Alt+Left)")));
   gtk_box_append (GTK_BOX (nav), button ("go-next-symbolic", NULL, "win.trace-next", _("Next step (Alt+Right)")));
   gtk_box_append (GTK_BOX (row), nav);
-  self->position_label = gtk_label_new ("");
-  gtk_widget_add_css_class (self->position_label, "dim-label");
-  gtk_widget_set_hexpand (self->position_label, TRUE);
-  gtk_label_set_xalign (GTK_LABEL (self->position_label), 0);
-  gtk_box_append (GTK_BOX (row), self->position_label);
-  gtk_box_append (GTK_BOX (row), button (NULL, _("_Done"), "win.trace-release", _("Show the live frame again")));
   gtk_box_append (GTK_BOX (box), row);
 
+  self->position_label = gtk_label_new ("");
+  gtk_widget_add_css_class (self->position_label, "dim-label");
+  gtk_widget_add_css_class (self->position_label, "caption-heading");
+  gtk_label_set_xalign (GTK_LABEL (self->position_label), 0);
+  gtk_widget_set_margin_top (self->position_label, 6);
+  gtk_box_append (GTK_BOX (box), self->position_label);
   self->description_label = gtk_label_new ("");
   gtk_label_set_wrap (GTK_LABEL (self->description_label), TRUE);
   gtk_label_set_xalign (GTK_LABEL (self->description_label), 0);
   gtk_label_set_max_width_chars (GTK_LABEL (self->description_label), 40);
+  gtk_widget_set_margin_bottom (self->description_label, 6);
   gtk_box_append (GTK_BOX (box), self->description_label);
 
   self->selection = gtk_single_selection_new (NULL);
@@ -286,18 +279,20 @@ build (PlTeachingPanel *self)
   gtk_scrolled_window_set_policy (GTK_SCROLLED_WINDOW (scroll), GTK_POLICY_NEVER, GTK_POLICY_AUTOMATIC);
   gtk_scrolled_window_set_min_content_height (GTK_SCROLLED_WINDOW (scroll), 160);
   gtk_scrolled_window_set_has_frame (GTK_SCROLLED_WINDOW (scroll), TRUE);
+  gtk_widget_set_vexpand (scroll, TRUE);
   gtk_scrolled_window_set_child (GTK_SCROLLED_WINDOW (scroll), self->list);
   gtk_box_append (GTK_BOX (box), scroll);
 }
 
 /* ---- actions ---- */
 
+/* Capturing shows the teaching page, wherever the key was pressed. */
 static void
 capture_action (GSimpleAction *a, GVariant *p, gpointer data)
 {
   PlTeachingPanel *self = data;
-  GtkWidget *expander = gtk_widget_get_first_child (GTK_WIDGET (self));
-  gtk_expander_set_expanded (GTK_EXPANDER (expander), TRUE);
+  if (self->window)
+    gtk_widget_activate_action (GTK_WIDGET (self->window), "win.show-page", "s", "teaching");
   pl_teaching_panel_capture (self);
 }
 
@@ -367,6 +362,8 @@ pl_teaching_panel_init (PlTeachingPanel *self)
   self->trace = pl_dv_trace_new ();
   self->method = PL_CULL_DV_OBJECT;
   self->step = -1;
+  /* The recursion tree takes the height of the page. */
+  gtk_widget_set_vexpand (GTK_WIDGET (self), TRUE);
   build (self);
   _pl_teaching_rebuild_tree (self);
   show_step (self);
@@ -392,16 +389,8 @@ pl_teaching_panel_attach (PlWindow *window, PlPlanView *plan)
   PlTeachingPanel *self = PL_TEACHING_PANEL (pl_teaching_panel_new ());
   g_set_weak_pointer (&self->window, GTK_WINDOW (window));
   g_action_map_add_action_entries (G_ACTION_MAP (window), trace_entries, G_N_ELEMENTS (trace_entries), self);
-  GtkEventController *shortcuts = gtk_shortcut_controller_new ();
-  gtk_shortcut_controller_set_scope (GTK_SHORTCUT_CONTROLLER (shortcuts), GTK_SHORTCUT_SCOPE_MANAGED);
-  const struct { const char *trigger, *action; } keys[] = {
-    { "<Control>t", "win.trace-capture" }, { "<Alt>Right", "win.trace-next" }, { "<Alt>Left", "win.trace-prev" },
-  };
-  for (guint i = 0; i < G_N_ELEMENTS (keys); i++)
-    gtk_shortcut_controller_add_shortcut (GTK_SHORTCUT_CONTROLLER (shortcuts),
-                                          gtk_shortcut_new (gtk_shortcut_trigger_parse_string (keys[i].trigger),
-                                                            gtk_named_action_new (keys[i].action)));
-  gtk_widget_add_controller (GTK_WIDGET (self), shortcuts);
+  /* Ctrl+T, Alt+Right and Alt+Left are the window's (pl-window.c): they
+   * work whichever page of the side panel is shown. */
   g_signal_connect_object (window, "notify::method", G_CALLBACK (on_method_notify), self, 0);
   on_method_notify (G_OBJECT (window), NULL, self);
   pl_teaching_panel_set_document (self, pl_window_get_document (window));

@@ -13,6 +13,8 @@
 static void
 remember_file (PlWindow *self, GFile *file)
 {
+  if (self->benchmark)
+    return;   /* a measurement is no use of the file */
   g_autofree char *uri = g_file_get_uri (file);
   g_autofree char *path = g_file_get_path (file);
   gtk_recent_manager_add_item (gtk_recent_manager_get_default (), uri);

@@ -30,10 +30,7 @@ struct _PlWindow {
   GtkWidget      *empty_label;
   GtkRevealer    *message_revealer;
   GtkLabel       *message_label;
-  GtkLabel       *pvs_label;
-  GtkProgressBar *pvs_progress;
-  GtkWidget      *pvs_button;
-  GtkWidget      *pvs_cancel_button;
+  GtkStack       *side_stack;
   PlCatalogPanel *catalog_panel;
   GMenu          *recent_menu;
 
@@ -42,6 +39,7 @@ struct _PlWindow {
   char           *method;
   char           *tool;
   gboolean        side_panel_visible;
+  gboolean        benchmark;        /* measuring (pl-benchmark.h): the user's state is left alone */
   char           *last_error;
   guint           message_timeout;
 

@@ -20,6 +20,7 @@ enum {
   PROP_TOOL,
   PROP_PLAYING,
   PROP_SIDE_PANEL_VISIBLE,
+  PROP_SIDE_PAGE,
   N_PROPS
 };
 static GParamSpec *props[N_PROPS];
@@ -114,46 +115,14 @@ update_undo (PlWindow *self)
   update_title (self);
 }
 
+/* The statistics panel shows the PVS; the window keeps its actions current. */
 static void
 update_pvs (PlWindow *self)
 {
-  PlDocument *doc = self->doc;
-  gboolean computing = pl_document_is_computing_pvs (doc);
-  const PlPvs *pvs = pl_document_get_pvs (doc);
-  g_autofree char *text = NULL;
-
-  gtk_widget_set_visible (GTK_WIDGET (self->pvs_progress), computing);
-  gtk_widget_set_visible (self->pvs_cancel_button, computing);
+  gboolean computing = pl_document_is_computing_pvs (self->doc);
   gtk_widget_action_set_enabled (GTK_WIDGET (self), "win.recompute-pvs",
-                                 !computing && pl_document_get_scene (doc) != NULL);
+                                 !computing && pl_document_get_scene (self->doc) != NULL);
   gtk_widget_action_set_enabled (GTK_WIDGET (self), "win.cancel-pvs", computing);
-  if (computing)
-    {
-      double f = pl_document_get_pvs_progress (doc);
-      g_autofree char *pct = g_strdup_printf (_("%.0f %%"), f * 100);
-      gtk_progress_bar_set_fraction (self->pvs_progress, f);
-      gtk_progress_bar_set_text (self->pvs_progress, pct);
-      text = g_strdup (_("Computing on a worker thread; the views stay live."));
-    }
-  else if (pvs == NULL)
-    text = g_strdup (_("Not computed. Until it is, PVS + view frustum culls by the view frustum alone."));
-  else
-    {
-      g_autofree char *size = g_format_size (pl_pvs_memory_bytes (pvs));
-      double secs = pl_pvs_compute_ns (pvs) / 1e9;
-      guint edits = pl_document_get_edits_since_pvs (doc);
-      if (pl_document_pvs_is_stale (doc))
-        {
-          g_autofree char *stale = g_strdup_printf (g_dngettext (GETTEXT_PACKAGE,
-                                                                 "Stale: %u edit since it was computed",
-                                                                 "Stale: %u edits since it was computed", edits),
-                                                    edits);
-          text = g_strdup_printf (_("%s (%.2f s, %s)."), stale, secs, size);
-        }
-      else
-        text = g_strdup_printf (_("Up to date: computed in %.2f s, %s."), secs, size);
-    }
-  gtk_label_set_label (self->pvs_label, text);
 }
 
 static void
@@ -221,9 +190,25 @@ set_side_panel_visible (PlWindow *self, gboolean visible)
   if (visible == self->side_panel_visible)
     return;
   self->side_panel_visible = visible;
-  /* The panel scrolls: hide its scroller with it. */
-  gtk_widget_set_visible (gtk_widget_get_ancestor (self->side_panel, GTK_TYPE_SCROLLED_WINDOW), visible);
+  gtk_widget_set_visible (self->side_panel, visible);
   g_object_notify_by_pspec (G_OBJECT (self), props[PROP_SIDE_PANEL_VISIBLE]);
+}
+
+/* "statistics", "teaching" or "editing": the page of the side panel shown
+ * (remembered in the settings; win.show-page also shows the panel). */
+static void
+set_side_page (PlWindow *self, const char *page)
+{
+  if (page == NULL || gtk_stack_get_child_by_name (self->side_stack, page) == NULL)
+    return;
+  if (g_strcmp0 (gtk_stack_get_visible_child_name (self->side_stack), page) != 0)
+    gtk_stack_set_visible_child_name (self->side_stack, page);
+}
+
+static void
+on_side_page_notify (GObject *stack, GParamSpec *pspec, gpointer data)
+{
+  g_object_notify_by_pspec (G_OBJECT (data), props[PROP_SIDE_PAGE]);
 }
 
 static void
@@ -236,6 +221,7 @@ pl_window_get_property (GObject *object, guint prop_id, GValue *value, GParamSpe
     case PROP_TOOL: g_value_set_string (value, self->tool); break;
     case PROP_PLAYING: g_value_set_boolean (value, self->gl_view && pl_gl_view_get_playing (self->gl_view)); break;
     case PROP_SIDE_PANEL_VISIBLE: g_value_set_boolean (value, self->side_panel_visible); break;
+    case PROP_SIDE_PAGE: g_value_set_string (value, gtk_stack_get_visible_child_name (self->side_stack)); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
@@ -253,6 +239,7 @@ pl_window_set_property (GObject *object, guint prop_id, const GValue *value, GPa
         _pl_window_show_message (self, _("This scene has no tour to play."));
       break;
     case PROP_SIDE_PANEL_VISIBLE: set_side_panel_visible (self, g_value_get_boolean (value)); break;
+    case PROP_SIDE_PAGE: set_side_page (self, g_value_get_string (value)); break;
     default: G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     }
 }
@@ -304,7 +291,8 @@ apply_render_settings (PlWindow *self)
   g_autofree char *lighting = g_settings_get_string (self->settings, "lighting");
   pl_gl_view_set_lighting (self->gl_view, g_strcmp0 (lighting, "software") == 0 ? PL_LIGHTING_SW : PL_LIGHTING_HW);
   pl_gl_view_set_illumination (self->gl_view, g_settings_get_boolean (self->settings, "illumination-textures"));
-  pl_document_set_autosave_interval (self->doc, g_settings_get_uint (self->settings, "autosave-interval"));
+  pl_document_set_autosave_interval (self->doc, self->benchmark ? 0 : g_settings_get_uint (self->settings,
+                                                                                          "autosave-interval"));
 }
 
 static void
@@ -385,6 +373,14 @@ reset_view_action (GtkWidget *widget, const char *name, GVariant *param)
 }
 
 static void
+show_page_action (GtkWidget *widget, const char *name, GVariant *param)
+{
+  PlWindow *self = PL_WINDOW (widget);
+  set_side_page (self, g_variant_get_string (param, NULL));
+  set_side_panel_visible (self, TRUE);
+}
+
+static void
 recompute_pvs_action (GtkWidget *widget, const char *name, GVariant *param)
 {
   pl_document_compute_pvs (PL_WINDOW (widget)->doc);
@@ -443,6 +439,8 @@ pl_window_class_init (PlWindowClass *klass)
   props[PROP_SIDE_PANEL_VISIBLE] = g_param_spec_boolean ("side-panel-visible", NULL, NULL, TRUE,
                                                          G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY |
                                                          G_PARAM_STATIC_STRINGS);
+  props[PROP_SIDE_PAGE] = g_param_spec_string ("side-page", NULL, NULL, "statistics",
+                                               G_PARAM_READWRITE | G_PARAM_EXPLICIT_NOTIFY | G_PARAM_STATIC_STRINGS);
   g_object_class_install_properties (object_class, N_PROPS, props);
 
   g_type_ensure (PL_TYPE_GL_VIEW);
@@ -464,10 +462,7 @@ pl_window_class_init (PlWindowClass *klass)
   gtk_widget_class_bind_template_child (widget_class, PlWindow, empty_label);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, message_revealer);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, message_label);
-  gtk_widget_class_bind_template_child (widget_class, PlWindow, pvs_label);
-  gtk_widget_class_bind_template_child (widget_class, PlWindow, pvs_progress);
-  gtk_widget_class_bind_template_child (widget_class, PlWindow, pvs_button);
-  gtk_widget_class_bind_template_child (widget_class, PlWindow, pvs_cancel_button);
+  gtk_widget_class_bind_template_child (widget_class, PlWindow, side_stack);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, catalog_panel);
   gtk_widget_class_bind_template_child (widget_class, PlWindow, recent_menu);
   gtk_widget_class_bind_template_callback (widget_class, on_message_close);
@@ -482,6 +477,7 @@ pl_window_class_init (PlWindowClass *klass)
   gtk_widget_class_install_property_action (widget_class, "win.tool", "tool");
   gtk_widget_class_install_property_action (widget_class, "win.play", "playing");
   gtk_widget_class_install_property_action (widget_class, "win.side-panel", "side-panel-visible");
+  gtk_widget_class_install_action (widget_class, "win.show-page", "s", show_page_action);
 
   gtk_widget_class_add_binding_action (widget_class, GDK_KEY_z, GDK_CONTROL_MASK, "win.undo", NULL);
   gtk_widget_class_add_binding_action (widget_class, GDK_KEY_z, GDK_CONTROL_MASK | GDK_SHIFT_MASK, "win.redo", NULL);
@@ -490,6 +486,12 @@ pl_window_class_init (PlWindowClass *klass)
   gtk_widget_class_add_binding_action (widget_class, GDK_KEY_Home, 0, "win.reset-view", NULL);
   gtk_widget_class_add_binding_action (widget_class, GDK_KEY_space, 0, "win.play", NULL);
   gtk_widget_class_add_binding_action (widget_class, GDK_KEY_F9, 0, "win.side-panel", NULL);
+  /* The actions of teaching mode and of the statistics panel, which add
+   * them to the window: their keys work whichever page is shown. */
+  gtk_widget_class_add_binding_action (widget_class, GDK_KEY_t, GDK_CONTROL_MASK, "win.trace-capture", NULL);
+  gtk_widget_class_add_binding_action (widget_class, GDK_KEY_Right, GDK_ALT_MASK, "win.trace-next", NULL);
+  gtk_widget_class_add_binding_action (widget_class, GDK_KEY_Left, GDK_ALT_MASK, "win.trace-prev", NULL);
+  gtk_widget_class_add_binding_action (widget_class, GDK_KEY_e, GDK_CONTROL_MASK, "win.export-stats", NULL);
   for (guint i = 0; i < G_N_ELEMENTS (method_rows); i++)
     gtk_widget_class_add_binding_action (widget_class, GDK_KEY_1 + i, GDK_CONTROL_MASK, "win.method",
                                          "s", method_rows[i]);
@@ -524,6 +526,8 @@ pl_window_init (PlWindow *self)
     gtk_window_maximize (GTK_WINDOW (self));
   g_settings_bind (self->settings, "method", self, "method", G_SETTINGS_BIND_DEFAULT);
   g_settings_bind (self->settings, "side-panel-visible", self, "side-panel-visible", G_SETTINGS_BIND_DEFAULT);
+  g_signal_connect_object (self->side_stack, "notify::visible-child-name", G_CALLBACK (on_side_page_notify), self, 0);
+  g_settings_bind (self->settings, "side-page", self, "side-page", G_SETTINGS_BIND_DEFAULT);
   g_settings_bind (self->settings, "plan-position", self->main_paned, "position", G_SETTINGS_BIND_DEFAULT);
   g_signal_connect_object (self->settings, "changed::lighting", G_CALLBACK (on_settings_changed), self, 0);
   g_signal_connect_object (self->settings, "changed::illumination-textures", G_CALLBACK (on_settings_changed), self, 0);
@@ -536,8 +540,6 @@ pl_window_init (PlWindow *self)
   PlPlanView *plan = pl_plan_view_attach (self);
   pl_stats_panel_attach (self);
   pl_teaching_panel_attach (self, plan);
-  /* The statistics panel shows the PVS (memory, time, state, Recompute). */
-  gtk_widget_set_visible (gtk_widget_get_parent (GTK_WIDGET (self->pvs_label)), FALSE);
 
   _pl_window_init_files (self);
   update_undo (self);
@@ -551,6 +553,15 @@ pl_window_new (GtkApplication *app)
   return g_object_new (PL_TYPE_WINDOW, "application", app, NULL);
 }
 
+void
+pl_window_set_benchmark_mode (PlWindow *self, gboolean benchmark)
+{
+  self->benchmark = !!benchmark;
+  pl_document_set_autosave_interval (self->doc, benchmark ? 0 : g_settings_get_uint (self->settings,
+                                                                                     "autosave-interval"));
+}
+
+gboolean pl_window_get_benchmark_mode (PlWindow *self) { return self->benchmark; }
 PlDocument *pl_window_get_document (PlWindow *self) { return self->doc; }
 PlGlView *pl_window_get_gl_view (PlWindow *self) { return self->gl_view; }
 const char *pl_window_get_last_error (PlWindow *self) { return self->last_error; }

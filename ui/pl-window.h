@@ -35,6 +35,11 @@ void        pl_window_open            (PlWindow *self, GFile *file);
 void        pl_window_open_default    (PlWindow *self);
 /* Offers the recovery file of a session that did not end cleanly, if any. */
 void        pl_window_offer_recovery  (PlWindow *self);
+/* Benchmark mode (pl-benchmark.h): the window leaves the user's state
+ * alone — no autosave, no recent files, its settings (from pl_settings_new
+ * in benchmark mode) in memory only. */
+void        pl_window_set_benchmark_mode (PlWindow *self, gboolean benchmark);
+gboolean    pl_window_get_benchmark_mode (PlWindow *self);
 /* The text of the last error shown in a dialog (for tests), or NULL. */
 const char *pl_window_get_last_error  (PlWindow *self);
 /* The modal dialog the window is waiting on, or NULL (for tests). */

@@ -1,0 +1,455 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* test-ui-shell.c: the window around the views, under a display (Xvfb in
+ * build-aux/test): the side panel's pages and their keys, the plan pane's
+ * width, the keyboard shortcuts window against the keys the application
+ * really has, and the benchmark mode (portolan --benchmark-tour) writing
+ * its report. Exits 77 (skip) with no display. No timing is asserted. */
+#define G_LOG_DOMAIN "test-ui-shell"
+#include "config.h"
+
+#include <locale.h>
+#include <string.h>
+#include <glib/gstdio.h>
+#include <gtk/gtk.h>
+#include <cjson/cJSON.h>
+
+#include "pl-application.h"
+#include "pl-window.h"
+#include "pl-gl-view.h"
+
+static PlApplication *app;
+static PlWindow *window;
+static char *tmp_dir;
+static guint gtk_warnings;   /* warnings and criticals logged by GTK */
+
+static GLogWriterOutput
+count_gtk_warnings (GLogLevelFlags level, const GLogField *fields, gsize n_fields, gpointer data)
+{
+  for (gsize i = 0; i < n_fields; i++)
+    if (g_strcmp0 (fields[i].key, "GLIB_DOMAIN") == 0 && fields[i].length < 0 &&
+        g_str_has_prefix (fields[i].value, "Gtk") &&
+        (level & (G_LOG_LEVEL_WARNING | G_LOG_LEVEL_CRITICAL)))
+      gtk_warnings++;
+  return g_log_writer_default (level, fields, n_fields, data);
+}
+
+static void
+iterate_until (gboolean (*cond) (gpointer), gpointer data, double seconds, const char *what)
+{
+  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
+  while (!cond (data))
+    {
+      if (g_get_monotonic_time () > end)
+        g_error ("timed out waiting for %s", what);
+      g_main_context_iteration (NULL, FALSE);
+      g_usleep (1000);
+    }
+}
+
+static void
+settle (double seconds)
+{
+  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
+  while (g_get_monotonic_time () < end)
+    {
+      g_main_context_iteration (NULL, FALSE);
+      g_usleep (1000);
+    }
+}
+
+static void
+activate (const char *action, GVariant *param)
+{
+  g_assert_true (gtk_widget_activate_action_variant (GTK_WIDGET (window), action, param));
+}
+
+/* The first widget of `type` under `w`, depth first. */
+static GtkWidget *
+find_widget (GtkWidget *w, GType type)
+{
+  if (G_TYPE_CHECK_INSTANCE_TYPE (w, type))
+    return w;
+  for (GtkWidget *c = gtk_widget_get_first_child (w); c != NULL; c = gtk_widget_get_next_sibling (c))
+    {
+      GtkWidget *found = find_widget (c, type);
+      if (found)
+        return found;
+    }
+  return NULL;
+}
+
+static GtkStack *
+side_stack (void)
+{
+  GtkWidget *switcher = find_widget (GTK_WIDGET (window), GTK_TYPE_STACK_SWITCHER);
+  g_assert_nonnull (switcher);
+  return gtk_stack_switcher_get_stack (GTK_STACK_SWITCHER (switcher));
+}
+
+static gboolean
+window_ready (gpointer data)
+{
+  return pl_document_get_scene (pl_window_get_document (window)) != NULL &&
+         pl_gl_view_get_frame_count (pl_window_get_gl_view (window)) > 0;
+}
+
+/* The window has taken the default size asked for (its widget is the
+ * default size less the frame around it, the same on every side). */
+static gboolean
+window_is (gpointer data)
+{
+  const int *want = data;
+  int w = gtk_widget_get_width (GTK_WIDGET (window)), h = gtk_widget_get_height (GTK_WIDGET (window));
+  g_debug ("window %d×%d, want %d×%d", w, h, want[0], want[1]);
+  return w > 0 && w - want[0] == h - want[1] && ABS (w - want[0]) <= 16;
+}
+
+/* No value of the statistics table is the placeholder any more. */
+static gboolean
+stats_filled (gpointer data)
+{
+  guint values = 0;
+  for (GtkWidget *c = gtk_widget_get_first_child (data); c; c = gtk_widget_get_next_sibling (c))
+    if (GTK_IS_LABEL (c) && gtk_widget_has_css_class (c, "pl-stats-value"))
+      {
+        if (strcmp (gtk_label_get_label (GTK_LABEL (c)), "—") == 0)
+          return FALSE;
+        values++;
+      }
+  return values > 0;
+}
+
+/* Every page of the side panel is a page of one stack, reachable from its
+ * switcher and its action; each scrolls, so a short window reaches all of
+ * it; capturing a frame (Ctrl+T) from another page shows teaching mode. */
+static void
+test_side_panel (void)
+{
+  iterate_until (window_ready, NULL, 60, "the department to load and render");
+  GtkStack *stack = side_stack ();
+  /* The statistics show numbers once the first frame is drawn. */
+  GtkWidget *grid = find_widget (GTK_WIDGET (pl_window_get_slot (window, "stats_slot")), GTK_TYPE_GRID);
+  g_assert_nonnull (grid);
+  iterate_until (stats_filled, grid, 10, "the statistics of the first frame");
+  const struct { const char *page, *slot; } pages[] = {
+    { "statistics", "stats_slot" }, { "teaching", "teaching_slot" }, { "editing", NULL },
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (pages); i++)
+    {
+      GtkWidget *page = gtk_stack_get_child_by_name (stack, pages[i].page);
+      g_assert_nonnull (page);
+      g_assert_true (GTK_IS_SCROLLED_WINDOW (page));
+      if (pages[i].slot)
+        g_assert_true (gtk_widget_is_ancestor (GTK_WIDGET (pl_window_get_slot (window, pages[i].slot)), page));
+      activate ("win.show-page", g_variant_new_string (pages[i].page));
+      g_assert_cmpstr (gtk_stack_get_visible_child_name (stack), ==, pages[i].page);
+    }
+  /* The furniture catalog is on the editing page. */
+  GtkWidget *catalog = find_widget (gtk_stack_get_child_by_name (stack, "editing"), g_type_from_name ("PlCatalogPanel"));
+  g_assert_nonnull (catalog);
+
+  /* A short, narrow window: the panel fits in it, its pages scroll. */
+  int small[2] = { 1000, 560 };
+  gtk_window_set_default_size (GTK_WINDOW (window), small[0], small[1]);
+  iterate_until (window_is, small, 10, "the window to shrink");
+  settle (0.1);
+  GtkWidget *panel = gtk_widget_get_parent (GTK_WIDGET (stack));
+  int min_height;
+  gtk_widget_measure (panel, GTK_ORIENTATION_VERTICAL, -1, &min_height, NULL, NULL, NULL);
+  g_test_message ("side panel: %d px high at least, %d px given", min_height, gtk_widget_get_height (panel));
+  g_assert_cmpint (min_height, <=, gtk_widget_get_height (panel));
+  g_assert_cmpint (gtk_widget_get_height (panel), <, small[1]);
+  GtkAdjustment *adj = gtk_scrolled_window_get_vadjustment (GTK_SCROLLED_WINDOW (gtk_stack_get_visible_child (stack)));
+  g_assert_cmpfloat (gtk_adjustment_get_upper (adj), >, gtk_adjustment_get_page_size (adj));
+
+  /* Ctrl+T's action from the statistics page shows the teaching page. */
+  activate ("win.show-page", g_variant_new_string ("statistics"));
+  activate ("win.trace-capture", NULL);
+  g_assert_cmpstr (gtk_stack_get_visible_child_name (stack), ==, "teaching");
+  activate ("win.trace-release", NULL);
+  /* F9 hides the panel; asking for a page shows it again. */
+  activate ("win.side-panel", NULL);
+  g_assert_false (gtk_widget_get_visible (panel));
+  activate ("win.show-page", g_variant_new_string ("statistics"));
+  g_assert_true (gtk_widget_get_visible (panel));
+
+  int big[2] = { 1270, 890 };
+  gtk_window_set_default_size (GTK_WINDOW (window), big[0], big[1]);
+  iterate_until (window_is, big, 10, "the window to grow");
+}
+
+/* The plan pane is about 700 px wide by default, and its width is kept. */
+static void
+test_plan_width (void)
+{
+  g_autoptr (GSettings) settings = pl_settings_new ();
+  g_autoptr (GSettingsSchema) schema = NULL;
+  g_object_get (settings, "settings-schema", &schema, NULL);
+  g_autoptr (GSettingsSchemaKey) key = g_settings_schema_get_key (schema, "plan-position");
+  g_autoptr (GVariant) def = g_settings_schema_key_get_default_value (key);
+  g_assert_cmpint (g_variant_get_int32 (def), ==, 700);
+
+  GtkPaned *paned = GTK_PANED (gtk_widget_get_parent (GTK_WIDGET (pl_window_get_slot (window, "plan_view_slot"))));
+  g_assert_true (GTK_IS_PANED (paned));
+  gtk_paned_set_position (paned, 650);
+  g_assert_cmpint (g_settings_get_int (settings, "plan-position"), ==, 650);
+  gtk_paned_set_position (paned, 700);
+  g_assert_cmpint (g_settings_get_int (settings, "plan-position"), ==, 700);
+}
+
+/* Keys the views handle in their own key controllers (pl-gl-view-input.c,
+ * pl-plan-view-input.c) and F10, which opens the primary menu. */
+static const char *const view_keys[] = {
+  "w", "s", "a", "d", "Up", "Down", "Left", "Right", "Page_Up", "Page_Down", "<Shift>w", "<Shift>Up",
+  "plus", "minus", "0", "Escape", "F10",
+};
+
+static gboolean
+window_has_trigger (guint keyval, GdkModifierType mods)
+{
+  g_autoptr (GtkShortcutTrigger) want = gtk_keyval_trigger_new (keyval, mods);
+  g_autoptr (GListModel) controllers = gtk_widget_observe_controllers (GTK_WIDGET (window));
+  for (guint i = 0; i < g_list_model_get_n_items (controllers); i++)
+    {
+      g_autoptr (GObject) c = g_list_model_get_item (controllers, i);
+      if (!GTK_IS_SHORTCUT_CONTROLLER (c))
+        continue;
+      for (guint k = 0; k < g_list_model_get_n_items (G_LIST_MODEL (c)); k++)
+        {
+          g_autoptr (GObject) s = g_list_model_get_item (G_LIST_MODEL (c), k);
+          if (GTK_IS_SHORTCUT (s) && gtk_shortcut_trigger_equal (gtk_shortcut_get_trigger (GTK_SHORTCUT (s)), want))
+            return TRUE;
+        }
+    }
+  return FALSE;
+}
+
+/* An application accelerator, a binding of the window, or a view's key. */
+static gboolean
+accel_exists (const char *accel)
+{
+  g_auto (GStrv) actions = gtk_application_get_actions_for_accel (GTK_APPLICATION (app), accel);
+  if (actions != NULL && actions[0] != NULL)
+    return TRUE;
+  guint keyval;
+  GdkModifierType mods;
+  if (!gtk_accelerator_parse (accel, &keyval, &mods))
+    return FALSE;
+  if (window_has_trigger (keyval, mods))
+    return TRUE;
+  for (guint i = 0; i < G_N_ELEMENTS (view_keys); i++)
+    if (strcmp (accel, view_keys[i]) == 0)
+      return TRUE;
+  return FALSE;
+}
+
+/* The shortcuts window opens on one page without warnings, and every
+ * accelerator it lists is one the application has. */
+static void
+test_shortcuts_window (void)
+{
+  guint warnings = gtk_warnings;
+  g_action_group_activate_action (G_ACTION_GROUP (app), "shortcuts", NULL);
+  GtkWindow *shortcuts = NULL;
+  GList *windows = gtk_window_list_toplevels ();
+  for (GList *l = windows; l; l = l->next)
+    if (GTK_IS_SHORTCUTS_WINDOW (l->data))
+      shortcuts = l->data;
+  g_list_free (windows);
+  g_assert_nonnull (shortcuts);
+  gtk_test_widget_wait_for_draw (GTK_WIDGET (shortcuts));
+  settle (0.2);
+  g_assert_cmpuint (gtk_warnings, ==, warnings);
+
+  guint n = 0, gestures = 0;
+  GList *todo = g_list_prepend (NULL, shortcuts);
+  while (todo)
+    {
+      GtkWidget *w = todo->data;
+      todo = g_list_delete_link (todo, todo);
+      for (GtkWidget *c = gtk_widget_get_first_child (w); c; c = gtk_widget_get_next_sibling (c))
+        todo = g_list_prepend (todo, c);
+      if (!GTK_IS_SHORTCUTS_SHORTCUT (w))
+        continue;
+      GtkShortcutType type;
+      g_autofree char *accel = NULL, *title = NULL;
+      g_object_get (w, "shortcut-type", &type, "accelerator", &accel, "title", &title, NULL);
+      if (type != GTK_SHORTCUT_ACCELERATOR)
+        {
+          gestures++;
+          continue;
+        }
+      /* Alternatives are separated by spaces, ranges written A...B. */
+      g_auto (GStrv) alts = g_strsplit (accel, " ", -1);
+      for (guint i = 0; alts[i]; i++)
+        {
+          g_auto (GStrv) range = g_strsplit (alts[i], "...", 2);
+          for (guint k = 0; range[k]; k++)
+            {
+              if (!accel_exists (range[k]))
+                g_error ("the shortcuts window lists %s for “%s”, which nothing handles", range[k], title);
+              n++;
+            }
+        }
+    }
+  g_test_message ("%u accelerators and %u gestures listed", n, gestures);
+  g_assert_cmpuint (n, >=, 30);
+  g_assert_cmpuint (gestures, >=, 4);
+  /* The keys the issue names are there. */
+  const char *required[] = { "<Control>t", "<Alt>Left", "<Alt>Right", "<Control>e", "r", "<Shift>r", "Delete",
+                             "<Control>z", "<Control><Shift>z", "<Control>o", "<Control>s", "<Control><Shift>s",
+                             "<Control>question", "space" };
+  for (guint i = 0; i < G_N_ELEMENTS (required); i++)
+    g_assert_true (accel_exists (required[i]));
+  gtk_window_destroy (shortcuts);
+}
+
+/* ---- benchmark mode ---- */
+
+static void
+on_exited (GObject *proc, GAsyncResult *res, gpointer data)
+{
+  g_subprocess_wait_finish (G_SUBPROCESS (proc), res, NULL);
+  *(gboolean *) data = TRUE;
+}
+
+static gboolean
+flag_set (gpointer data)
+{
+  return *(gboolean *) data;
+}
+
+static cJSON *
+member (const cJSON *o, const char *path)
+{
+  g_auto (GStrv) parts = g_strsplit (path, ".", -1);
+  const cJSON *item = o;
+  for (guint i = 0; parts[i] && item; i++)
+    item = cJSON_GetObjectItemCaseSensitive (item, parts[i]);
+  if (item == NULL)
+    g_error ("the benchmark report has no “%s”", path);
+  return (cJSON *) item;
+}
+
+/* `portolan --benchmark-tour=REPORT` sizes its 3D view, plays the tour,
+ * idles and writes a report with every key; the figures are not judged. */
+static void
+test_benchmark_mode (void)
+{
+  g_autofree char *exe = g_build_filename (g_getenv ("G_TEST_BUILDDIR"), "..", "app", "portolan", NULL);
+  if (!g_file_test (exe, G_FILE_TEST_IS_EXECUTABLE))
+    {
+      g_test_skip ("the portolan executable is not built");
+      return;
+    }
+  g_autofree char *report = g_build_filename (tmp_dir, "bench.json", NULL);
+  g_autofree char *opt = g_strdup_printf ("--benchmark-tour=%s", report);
+  g_autoptr (GError) error = NULL;
+  g_autoptr (GSubprocess) proc = g_subprocess_new (G_SUBPROCESS_FLAGS_STDOUT_PIPE, &error, exe, opt,
+                                                   "--benchmark-seconds=2", "--benchmark-speed=8",
+                                                   "--benchmark-idle=0.5", "--benchmark-size=480x270", NULL);
+  g_assert_no_error (error);
+  gboolean exited = FALSE;
+  g_subprocess_wait_async (proc, NULL, on_exited, &exited);
+  iterate_until (flag_set, &exited, 120, "the benchmark to finish");
+  g_assert_true (g_subprocess_get_if_exited (proc));
+  /* Its text report, for the test log. */
+  char out[4096];
+  gsize got = 0;
+  g_input_stream_read_all (g_subprocess_get_stdout_pipe (proc), out, sizeof out - 1, &got, NULL, NULL);
+  out[got] = '\0';
+  g_test_message ("%s", out);
+  g_assert_cmpint (g_subprocess_get_exit_status (proc), ==, 0);
+
+  g_autofree char *text = NULL;
+  g_assert_true (g_file_get_contents (report, &text, NULL, NULL));
+  cJSON *o = cJSON_Parse (text);
+  g_assert_nonnull (o);
+  g_assert_true (cJSON_IsTrue (member (o, "ok")));
+  g_assert_cmpint (member (o, "gl_width")->valueint, ==, 480);
+  g_assert_cmpint (member (o, "gl_height")->valueint, ==, 270);
+  g_assert_true (cJSON_IsString (member (o, "renderer")));
+  g_assert_cmpint (member (o, "tour.frames")->valueint, >, 0);
+  const char *spreads[] = { "frame_work_ms", "frame_interval_ms", "main_thread_cpu_ms", "process_cpu_ms",
+                            "cull_us", "gl_cpu_ms", "gl_gpu_ms" };
+  const char *stats[] = { "median", "p95", "p99", "max", "mean" };
+  for (guint i = 0; i < G_N_ELEMENTS (spreads); i++)
+    for (guint k = 0; k < G_N_ELEMENTS (stats); k++)
+      {
+        g_autofree char *path = g_strdup_printf ("tour.%s.%s", spreads[i], stats[k]);
+        g_assert_true (cJSON_IsNumber (member (o, path)));
+      }
+  const char *door[] = { "door.opening", "door.tour_frame", "door.frames_to_effect", "door.latency_ms",
+                         "door.cells_before", "door.cells_after", "door.cells_reopened", "door.exclusive_cells" };
+  for (guint i = 0; i < G_N_ELEMENTS (door); i++)
+    g_assert_true (cJSON_IsNumber (member (o, door[i])));
+  g_assert_true (cJSON_IsBool (member (o, "door.measured")));
+  g_assert_true (cJSON_IsNumber (member (o, "idle.cpu_percent")));
+  g_assert_true (cJSON_IsNumber (member (o, "idle.seconds")));
+  /* Idle means nothing drawn. */
+  g_assert_cmpint (member (o, "idle.frames")->valueint, ==, 0);
+  const char *targets[] = { "targets.frame_under_16ms", "targets.door_within_one_frame", "targets.idle_cpu_near_zero" };
+  for (guint i = 0; i < G_N_ELEMENTS (targets); i++)
+    g_assert_true (cJSON_IsBool (member (o, targets[i])));
+  cJSON_Delete (o);
+}
+
+static void
+remove_tree (const char *path)
+{
+  GDir *dir = g_dir_open (path, 0, NULL);
+  if (dir != NULL)
+    {
+      const char *name;
+      while ((name = g_dir_read_name (dir)) != NULL)
+        {
+          g_autofree char *child = g_build_filename (path, name, NULL);
+          remove_tree (child);
+        }
+      g_dir_close (dir);
+    }
+  g_remove (path);
+}
+
+int
+main (int argc, char **argv)
+{
+  setlocale (LC_ALL, "C");
+  gtk_disable_setlocale ();
+  g_log_set_writer_func (count_gtk_warnings, NULL, NULL);
+  tmp_dir = g_dir_make_tmp ("portolan-test-ui-shell-XXXXXX", NULL);
+  g_assert_nonnull (tmp_dir);
+  const char *vars[] = { "XDG_STATE_HOME", "XDG_DATA_HOME", "XDG_CONFIG_HOME", "XDG_CACHE_HOME" };
+  for (guint i = 0; i < G_N_ELEMENTS (vars); i++)
+    {
+      g_autofree char *dir = g_build_filename (tmp_dir, vars[i], NULL);
+      g_mkdir_with_parents (dir, 0700);
+      g_setenv (vars[i], dir, TRUE);
+    }
+  g_test_init (&argc, &argv, NULL);
+  if (!gtk_init_check ())
+    {
+      g_printerr ("test-ui-shell: no display, skipping\n");
+      remove_tree (tmp_dir);
+      return 77;
+    }
+
+  app = pl_application_new ();
+  g_application_set_flags (G_APPLICATION (app), G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
+  g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
+  g_application_activate (G_APPLICATION (app));
+  window = PL_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (app)));
+  g_assert_true (PL_IS_WINDOW (window));
+
+  g_test_add_func ("/ui-shell/side-panel", test_side_panel);
+  g_test_add_func ("/ui-shell/plan-width", test_plan_width);
+  g_test_add_func ("/ui-shell/shortcuts-window", test_shortcuts_window);
+  g_test_add_func ("/ui-shell/benchmark-mode", test_benchmark_mode);
+  int status = g_test_run ();
+
+  gtk_window_destroy (GTK_WINDOW (window));
+  g_object_unref (app);
+  remove_tree (tmp_dir);
+  g_free (tmp_dir);
+  return status;
+}
