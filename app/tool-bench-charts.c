@@ -17,9 +17,12 @@
  *                       triangles), one point per method, with the tightness
  *                       knobs as curves.
  *
- * Figure 7 and the sweeps are extra runs, on at most BENCH_CHART_FRAMES
- * frames spread over the tour's frames (the time-vs-error points use the
- * same frames, so every point of that chart is measured on the same views).
+ * Figure 7, the sweeps and the time-vs-error points are extra runs, on at
+ * most BENCH_CHART_FRAMES frames spread over the tour's frames, each run
+ * interleaved frame by frame (every configuration, percentage or method in
+ * turn on one frame, then the next frame), so a change of the shared
+ * machine's load weighs on all of them alike and every point of a chart is
+ * measured on the same views at the same time.
  *
  * The sweep, as in the paper: for p = 0, 10, ..., 100%, a random p% of the
  * objects (then of the triangles) is subject to the culling test and the

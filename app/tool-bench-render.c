@@ -30,7 +30,7 @@
 #include "pl-scene-io.h"
 
 /* Untimed frames: drawn with no culling before any tour (one large draw
- * warms llvmpipe up), and with each method before its tour. */
+ * warms llvmpipe up), then with each method before the tours. */
 #define BENCH_WARMUP_GLOBAL 24
 #define BENCH_WARMUP_METHOD 8
 
@@ -496,13 +496,15 @@ tool_bench_render (const BenchRenderArgs *args)
   bench_warm_up (&ctx, -1, BENCH_WARMUP_GLOBAL, &set);
   run_tours (&ctx, &set);
   bench_summarize_all (&ctx);
-  if (args->csv_file != NULL && !bench_write_csv (&ctx))
-    goto out;
+  gboolean files_ok = args->csv_file == NULL || bench_write_csv (&ctx);
 #ifdef PL_HAVE_DRAW
-  if (args->svg_dir != NULL && !bench_write_charts (&ctx))
-    goto out;
+  if (args->svg_dir != NULL)
+    files_ok = bench_write_charts (&ctx) && files_ok;
 #endif
+  /* The figures are printed even when a file failed: the run is not lost. */
   bench_report (&ctx, pvs);
+  if (!files_ok)
+    goto out;
   status = 0;
   /* A culler that misses a visible triangle is a bug: fail like verify. */
   for (guint m = 0; m < PL_CULL_N_METHODS; m++)
