@@ -371,7 +371,7 @@ test_benchmark_mode (void)
   g_assert_true (cJSON_IsString (member (o, "renderer")));
   g_assert_cmpint (member (o, "tour.frames")->valueint, >, 0);
   const char *spreads[] = { "frame_work_ms", "frame_interval_ms", "main_thread_cpu_ms", "process_cpu_ms",
-                            "cull_us", "gl_cpu_ms", "gl_gpu_ms" };
+                            "cull_us", "gl_cpu_ms", "gl_gpu_ms", "view_frame_ms" };
   const char *stats[] = { "median", "p95", "p99", "max", "mean" };
   for (guint i = 0; i < G_N_ELEMENTS (spreads); i++)
     for (guint k = 0; k < G_N_ELEMENTS (stats); k++)
@@ -388,7 +388,8 @@ test_benchmark_mode (void)
   g_assert_true (cJSON_IsNumber (member (o, "idle.seconds")));
   /* Idle means nothing drawn. */
   g_assert_cmpint (member (o, "idle.frames")->valueint, ==, 0);
-  const char *targets[] = { "targets.frame_under_16ms", "targets.door_within_one_frame", "targets.idle_cpu_near_zero" };
+  const char *targets[] = { "targets.view_frame_under_16ms", "targets.frame_under_16ms",
+                            "targets.door_within_one_frame", "targets.idle_cpu_near_zero" };
   for (guint i = 0; i < G_N_ELEMENTS (targets); i++)
     g_assert_true (cJSON_IsBool (member (o, targets[i])));
   cJSON_Delete (o);

@@ -305,6 +305,8 @@ pl_application_init (PlApplication *self)
       N_("With --benchmark-tour: the size of the 3D view (default 1280x720)"), N_("WIDTHxHEIGHT") },
     { "benchmark-no-illumination", 0, 0, G_OPTION_ARG_NONE, NULL,
       N_("With --benchmark-tour: turn the illumination textures off, as the preferences can"), NULL },
+    { "benchmark-view-only", 0, 0, G_OPTION_ARG_NONE, NULL,
+      N_("With --benchmark-tour: hide the plan and the side panel, so the window is the 3D view alone"), NULL },
     { NULL }
   };
   g_application_add_main_option_entries (G_APPLICATION (self), options);
@@ -326,6 +328,8 @@ on_handle_local_options (GApplication *app, GVariantDict *options, gpointer data
   g_variant_dict_lookup (options, "benchmark-idle", "d", &o->idle_seconds);
   if (g_variant_dict_contains (options, "benchmark-no-illumination"))
     o->illumination = FALSE;
+  if (g_variant_dict_contains (options, "benchmark-view-only"))
+    o->view_only = TRUE;
   const char *size = NULL;
   if (g_variant_dict_lookup (options, "benchmark-size", "&s", &size) &&
       (sscanf (size, "%ux%u", &o->width, &o->height) != 2 || o->width < 16 || o->height < 16 ||

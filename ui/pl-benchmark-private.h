@@ -35,6 +35,7 @@ typedef struct {
   double cull_us;         /* the culler */
   double cpu_ms;          /* cull plus draw submission */
   double gpu_ms;          /* glFinish() after the submission */
+  double frame_ms;        /* the two together: the 3D view's whole frame */
 } BenchGlFrame;
 
 typedef enum { DOOR_LOOKING, DOOR_CLOSED, DOOR_REOPENED, DOOR_DONE } DoorStage;

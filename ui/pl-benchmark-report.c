@@ -10,9 +10,11 @@
 
 #include "pl-benchmark-private.h"
 
-/* The targets of issue 5: an interactive frame in under 16 ms (the 95th
- * percentile of the paint's work, so the odd slow frame is seen but does
- * not decide), and an idle window costing under 1% of one core. */
+/* The targets of issue 5: an interactive frame in under 16 ms — judged by
+ * the 95th percentile, so the odd slow frame is seen but does not decide;
+ * both for the 3D view's own frame (cull, submission, GL) and for the
+ * window's whole paint (with the plan, the statistics and GTK's
+ * compositing) — and an idle window costing under 1% of one core. */
 #define FRAME_TARGET_MS     16.0
 #define IDLE_TARGET_PERCENT 1.0
 
@@ -58,10 +60,10 @@ spread_of (GArray *a, gsize offset)
 }
 
 typedef struct {
-  Spread work, interval, main_cpu, process_cpu, cull, gl_cpu, gl_gpu;
+  Spread work, interval, main_cpu, process_cpu, cull, gl_cpu, gl_gpu, gl_frame;
   guint  over_target, late;
   double idle_percent;
-  gboolean frame_ok, door_ok, idle_ok;
+  gboolean frame_ok, view_ok, door_ok, idle_ok;
 } Figures;
 
 static void
@@ -74,6 +76,7 @@ figures (PlBenchmark *self, Figures *f)
   f->cull = spread_of (self->gl, G_STRUCT_OFFSET (BenchGlFrame, cull_us));
   f->gl_cpu = spread_of (self->gl, G_STRUCT_OFFSET (BenchGlFrame, cpu_ms));
   f->gl_gpu = spread_of (self->gl, G_STRUCT_OFFSET (BenchGlFrame, gpu_ms));
+  f->gl_frame = spread_of (self->gl, G_STRUCT_OFFSET (BenchGlFrame, frame_ms));
   f->over_target = f->late = 0;
   for (guint i = 0; i < self->paints->len; i++)
     {
@@ -84,6 +87,7 @@ figures (PlBenchmark *self, Figures *f)
     }
   f->idle_percent = self->idle_wall_s > 0 ? 100.0 * self->idle_cpu_ms / (self->idle_wall_s * 1000) : 0;
   f->frame_ok = f->work.n > 0 && f->work.p95 < FRAME_TARGET_MS;
+  f->view_ok = f->gl_frame.n > 0 && f->gl_frame.p95 < FRAME_TARGET_MS;
   f->door_ok = self->door.measured && self->door.effect_next_frame && self->door.reopened_next_frame;
   f->idle_ok = self->idle_wall_s > 0 && f->idle_percent < IDLE_TARGET_PERCENT && self->idle_frames == 0;
 }
@@ -117,7 +121,8 @@ pl_benchmark_report_json (PlBenchmark *self)
   cJSON_AddBoolToObject (o, "illumination_textures", self->illumination);
   cJSON_AddNumberToObject (o, "gl_width", self->gl_width);
   cJSON_AddNumberToObject (o, "gl_height", self->gl_height);
-  cJSON_AddNumberToObject (o, "plan_width", self->plan_width);
+  cJSON_AddBoolToObject (o, "view_only", self->opt.view_only);
+  cJSON_AddNumberToObject (o, "plan_width", self->opt.view_only ? 0 : self->plan_width);
   cJSON_AddNumberToObject (o, "window_width", self->window_width);
   cJSON_AddNumberToObject (o, "window_height", self->window_height);
 
@@ -135,6 +140,7 @@ pl_benchmark_report_json (PlBenchmark *self)
   cJSON_AddItemToObject (tour, "cull_us", spread_json (&f.cull));
   cJSON_AddItemToObject (tour, "gl_cpu_ms", spread_json (&f.gl_cpu));
   cJSON_AddItemToObject (tour, "gl_gpu_ms", spread_json (&f.gl_gpu));
+  cJSON_AddItemToObject (tour, "view_frame_ms", spread_json (&f.gl_frame));
   cJSON_AddNumberToObject (tour, "frames_over_16ms", f.over_target);
   cJSON_AddNumberToObject (tour, "late_frames", f.late);
 
@@ -163,6 +169,7 @@ pl_benchmark_report_json (PlBenchmark *self)
   cJSON_AddNumberToObject (idle, "paints", self->idle_paints);
 
   cJSON *targets = cJSON_AddObjectToObject (o, "targets");
+  cJSON_AddBoolToObject (targets, "view_frame_under_16ms", f.view_ok);
   cJSON_AddBoolToObject (targets, "frame_under_16ms", f.frame_ok);
   cJSON_AddBoolToObject (targets, "door_within_one_frame", f.door_ok);
   cJSON_AddBoolToObject (targets, "idle_cpu_near_zero", f.idle_ok);
@@ -191,19 +198,21 @@ pl_benchmark_report_text (PlBenchmark *self)
   g_string_append_printf (s, "%s, dv-object, 3D view %d×%d (plan %d px, window %d×%d), %s lighting, "
                           "illumination textures %s, %s\n",
                           self->scene_name ? self->scene_name : "(no scene)", self->gl_width, self->gl_height,
-                          self->plan_width, self->window_width, self->window_height,
+                          self->opt.view_only ? 0 : self->plan_width, self->window_width, self->window_height,
                           self->lighting ? self->lighting : "?", self->illumination ? "on" : "off",
                           self->renderer ? self->renderer : "(no GL)");
   g_string_append_printf (s, "tour: %.1f s at %.3g× speed, tour frames %d to %d, %u frames drawn\n",
                           self->tour_wall_s, self->opt.speed, self->first_tour_frame, self->last_tour_frame,
                           self->gl->len);
-  g_string_append_printf (s, "  frame work (paint, with glFinish): median %.2f ms, 95%% %.2f ms, 99%% %.2f ms, "
+  g_string_append_printf (s, "  window's frame (the whole paint): median %.2f ms, 95%% %.2f ms, 99%% %.2f ms, "
                           "max %.2f ms; %u over 16 ms — %s\n", f.work.median, f.work.p95, f.work.p99, f.work.max,
                           f.over_target, verdict (f.frame_ok));
   g_string_append_printf (s, "  frame interval: median %.2f ms, 95%% %.2f ms, max %.2f ms; %u late\n",
                           f.interval.median, f.interval.p95, f.interval.max, f.late);
-  g_string_append_printf (s, "  3D view: cull median %.1f µs, CPU median %.2f ms, GL (glFinish) median %.2f ms, "
-                          "95%% %.2f ms\n", f.cull.median, f.gl_cpu.median, f.gl_gpu.median, f.gl_gpu.p95);
+  g_string_append_printf (s, "  3D view's frame (cull, submission, glFinish): median %.2f ms, 95%% %.2f ms, max %.2f ms "
+                          "— %s; cull median %.1f µs, CPU median %.2f ms, GL median %.2f ms\n", f.gl_frame.median,
+                          f.gl_frame.p95, f.gl_frame.max, verdict (f.view_ok), f.cull.median, f.gl_cpu.median,
+                          f.gl_gpu.median);
   g_string_append_printf (s, "  CPU per frame: main thread median %.2f ms, whole process median %.2f ms\n",
                           f.main_cpu.median, f.process_cpu.median);
   const BenchDoor *d = &self->door;

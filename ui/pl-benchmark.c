@@ -34,6 +34,7 @@ pl_benchmark_options_init (PlBenchmarkOptions *o)
   o->idle_seconds = 5;
   o->warmup_frames = 30;
   o->illumination = TRUE;
+  o->view_only = FALSE;
 }
 
 guint64
@@ -228,7 +229,7 @@ on_frame (PlGlView *view, gpointer frame_ptr, gpointer data)
     }
   if (self->phase != PHASE_TOUR || f->tour_frame < 0)
     return;
-  BenchGlFrame g = { f->cull.ns / 1e3, f->cpu_ns / 1e6, f->finish_ns / 1e6 };
+  BenchGlFrame g = { f->cull.ns / 1e3, f->cpu_ns / 1e6, f->finish_ns / 1e6, (f->cpu_ns + f->finish_ns) / 1e6 };
   g_array_append_val (self->gl, g);
   if (self->first_tour_frame < 0)
     self->first_tour_frame = f->tour_frame;
@@ -358,7 +359,8 @@ start_size (PlBenchmark *self)
   self->last_window_width = -1;
   /* Growth goes to the 3D view; the plan and the side panel keep theirs. */
   gtk_paned_set_resize_start_child (self->window->main_paned, FALSE);
-  g_object_set (self->window, "side-panel-visible", TRUE, NULL);
+  g_object_set (self->window, "side-panel-visible", !self->opt.view_only, NULL);
+  gtk_widget_set_visible (GTK_WIDGET (self->window->plan_view_slot), !self->opt.view_only);
   /* As the preferences would set it (the settings of a benchmark run live
    * in memory only). */
   if (!self->opt.illumination)

@@ -7,7 +7,8 @@
  *  1. waits for the scene and its first frame, then sizes the window so the
  *     3D view is exactly `width` × `height` (default 1280×720) with the plan
  *     and the side panel beside it, as in use (the plan pane shrinks when the
- *     screen is too small for both);
+ *     screen is too small for both; `view_only` hides both instead, to
+ *     see what the rest of the window costs);
  *  2. computes the PVS, so the statistics panel compares with a real one,
  *     and draws `warmup_frames` frames of the first view (llvmpipe and the
  *     shader cache warm up on the first large draws);
@@ -45,6 +46,7 @@ typedef struct {
   double idle_seconds;
   guint  warmup_frames;
   gboolean illumination;    /* FALSE: illumination textures off, as the preferences can */
+  gboolean view_only;       /* hide the plan and the side panel: the window is the 3D view */
 } PlBenchmarkOptions;
 
 /* 1280×720, the whole tour at real speed, 5 s idle, 30 warm-up frames,

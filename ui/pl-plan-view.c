@@ -184,6 +184,29 @@ ensure_results (PlPlanView *self)
     _pl_plan_view_schedule_sync (self);
 }
 
+/* The part of the widget the painter must paint: the storey's cells, and
+ * around them room for what reaches past them (walls, door leaves swinging
+ * outwards, the viewer's sight lines: 2 m or 60 px from an eye inside). A
+ * building fitted into the view is a band across it — the department is
+ * 45 m by 10 m — so painting only that band keeps the cairo image, its
+ * upload and GTK's redraw of it a fraction of the widget on every frame of
+ * the tour. The whole widget when zoomed in. */
+static graphene_rect_t
+painted_area (PlPlanView *self, PlScene *scene, int w, int h)
+{
+  PlBox2 box;
+  pl_plan_storey_bounds (scene, self->storey, &box);
+  if (box.min.x > box.max.x)
+    return GRAPHENE_RECT_INIT (0, 0, w, h);
+  PlVec2 a = pl_plan_transform_to_screen (&self->t, box.min), b = pl_plan_transform_to_screen (&self->t, box.max);
+  double margin = MAX (2.0 * self->t.scale, 60.0) + 1.5 * self->t.scale + 8;
+  double x0 = MAX (floor (MIN (a.x, b.x) - margin), 0), x1 = MIN (ceil (MAX (a.x, b.x) + margin), w);
+  double y0 = MAX (floor (MIN (a.y, b.y) - margin), 0), y1 = MIN (ceil (MAX (a.y, b.y) + margin), h);
+  if (x1 <= x0 || y1 <= y0)
+    return GRAPHENE_RECT_INIT (0, 0, 1, 1);   /* scrolled off: only the background */
+  return GRAPHENE_RECT_INIT ((float) x0, (float) y0, (float) (x1 - x0), (float) (y1 - y0));
+}
+
 static void
 pl_plan_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
 {
@@ -221,7 +244,16 @@ pl_plan_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
           f->pvs_cells = &self->pvs_cells;
           f->pvs_objects = &self->pvs_objects;
         }
-      cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &GRAPHENE_RECT_INIT (0, 0, w, h));
+      graphene_rect_t area = painted_area (self, scene, w, h);
+      if (area.size.width < w || area.size.height < h)
+        {
+          /* The rest is the painter's background as a plain colour node,
+           * which stays the same from frame to frame: GTK redraws none of it. */
+          const PlRgba *bg = &pl_plan_painter_get_style (self->painter)->background;
+          gtk_snapshot_append_color (snapshot, &(GdkRGBA) { bg->r, bg->g, bg->b, bg->a },
+                                     &GRAPHENE_RECT_INIT (0, 0, w, h));
+        }
+      cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &area);
       gint64 t0 = g_get_monotonic_time ();
       pl_plan_painter_draw (self->painter, cr, &self->t, f);
       self->last_draw_us = (double) (g_get_monotonic_time () - t0);

@@ -1,6 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* pl-window.h: the main window: header bar, the plan and 3D views side by
- * side, and the side panel (statistics, PVS, editing tools, catalog).
+ * side, and the side panel: one page at a time, chosen by its switcher or
+ * win.show-page ("statistics": the statistics and the PVS; "teaching":
+ * teaching mode; "editing": the tools, the selection and the furniture
+ * catalog), each page scrolling so a short window reaches all of it. The
+ * page shown is remembered (setting "side-page"), as are the panel's
+ * visibility (F9) and the plan pane's width ("plan-position", 700 px).
  *
  * Every command is a window action (see pl-window.c's class_init for the
  * list and their accelerators); tests drive the window through them. The
