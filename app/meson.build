@@ -14,7 +14,8 @@ tool_deps = [portolan_dep] + (is_variable('portolan_render_dep') ? [portolan_ren
 # bench: the rendering benchmark needs the renderer, its charts the chart painter (cairo, linked below)
 if is_variable('portolan_render_dep')
   tool_sources += files('tool-bench-render.c', 'tool-bench-report.c')
-  tool_sources += is_variable('portolan_draw_dep') ? files('tool-bench-charts.c') : []
+  tool_sources += is_variable('portolan_draw_dep') ? files('tool-bench-charts.c', 'tool-bench-charts-fig7.c',
+                                                         'tool-bench-charts-sweep.c', 'tool-bench-figures.c') : []
 endif
 # plan: the plan painter (PL_HAVE_DRAW) when cairo is there
 if is_variable('portolan_draw_dep')

@@ -100,37 +100,12 @@ bench_progress_end (BenchProgress *p)
 
 /* ---- small helpers ---- */
 
-static int
-cmp_double (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return x < y ? -1 : x > y;
-}
-
+/* The benchmark's name for tool_median() (tool-common.h), which the plain
+ * and the rendering benchmark share. */
 double
 bench_median (double *v, guint n)
 {
-  if (n == 0)
-    return 0;
-  qsort (v, n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-/* "WxH" with both in 1..16384. */
-static gboolean
-parse_size (const char *text, guint *width, guint *height)
-{
-  char *end = NULL;
-  guint64 w = g_ascii_strtoull (text, &end, 10);
-  if (end == text || (*end != 'x' && *end != 'X'))
-    return FALSE;
-  const char *rest = end + 1;
-  guint64 h = g_ascii_strtoull (rest, &end, 10);
-  if (end == rest || *end != '\0' || w < 1 || h < 1 || w > 16384 || h > 16384)
-    return FALSE;
-  *width = (guint) w;
-  *height = (guint) h;
-  return TRUE;
+  return tool_median (v, n);
 }
 
 static gboolean
@@ -441,7 +416,7 @@ tool_bench_render (const BenchRenderArgs *args)
   BenchCtx ctx = { .args = args };
   ctx.width = 1280;
   ctx.height = 1024;
-  if (args->size != NULL && !parse_size (args->size, &ctx.width, &ctx.height))
+  if (args->size != NULL && !tool_parse_size (args->size, &ctx.width, &ctx.height))
     {
       g_printerr ("portolan-tool bench: --size expects WxH, for example 1280x1024\n");
       return 2;

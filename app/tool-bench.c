@@ -50,22 +50,6 @@ typedef struct {
   guint          repeat;
 } BenchCtx;
 
-static int
-cmp_double (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return x < y ? -1 : x > y;
-}
-
-static double
-median (double *v, guint n)
-{
-  if (n == 0)
-    return 0;
-  qsort (v, n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
 /* The per-frame loop: culls every view of ctx with `method`, once to warm up
  * and then ctx->repeat times, and fills run->frames. */
 static void
@@ -93,7 +77,7 @@ bench_frames (const BenchCtx *ctx, PlCullMethod method, BenchRun *run)
           }
       }
   for (guint i = 0; i < ctx->n_views; i++)
-    run->frames[i].cull_ns = median (times + (gsize) i * ctx->repeat, ctx->repeat);
+    run->frames[i].cull_ns = tool_median (times + (gsize) i * ctx->repeat, ctx->repeat);
   g_free (times);
   pl_visible_set_clear (&set);
 }
@@ -119,7 +103,7 @@ summarize (const BenchRun *run, guint total_triangles, BenchSummary *s)
     }
   double n = MAX (run->n_frames, 1u);
   s->mean_us /= n, s->objects_mean /= n, s->triangles_mean /= n, s->cells_mean /= n, s->culled_pct /= n;
-  s->median_us = median (t, run->n_frames);
+  s->median_us = tool_median (t, run->n_frames);
   g_free (t);
 }
 

@@ -3,6 +3,7 @@
 #include "config.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "tool-common.h"
 #include "pl-scene-io.h"
@@ -48,4 +49,36 @@ guint64
 tool_now_ns (void)
 {
   return (guint64) g_get_monotonic_time () * 1000;
+}
+
+static int
+cmp_double (const void *a, const void *b)
+{
+  double x = *(const double *) a, y = *(const double *) b;
+  return x < y ? -1 : x > y;
+}
+
+double
+tool_median (double *v, guint n)
+{
+  if (n == 0)
+    return 0;
+  qsort (v, n, sizeof *v, cmp_double);
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+gboolean
+tool_parse_size (const char *text, guint *width, guint *height)
+{
+  char *end = NULL;
+  guint64 w = g_ascii_strtoull (text, &end, 10);
+  if (end == text || (*end != 'x' && *end != 'X'))
+    return FALSE;
+  const char *rest = end + 1;
+  guint64 h = g_ascii_strtoull (rest, &end, 10);
+  if (end == rest || *end != '\0' || w < 1 || h < 1 || w > 16384 || h > 16384)
+    return FALSE;
+  *width = (guint) w;
+  *height = (guint) h;
+  return TRUE;
 }

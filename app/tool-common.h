@@ -32,6 +32,14 @@ void     tool_print_json    (cJSON *json);
 /* Monotonic nanoseconds. */
 guint64  tool_now_ns        (void);
 
+/* The median of v[0..n) (the mean of the middle two for even n; 0 for
+ * n = 0). Sorts v in place. */
+double   tool_median        (double *v, guint n);
+
+/* Parses "WxH" (or "WXH"), both whole numbers in 1..16384 and nothing
+ * after; FALSE (width and height untouched) otherwise. */
+gboolean tool_parse_size    (const char *text, guint *width, guint *height);
+
 /* Subcommands (one file each: tool-NAME.c). */
 int tool_validate (int argc, char **argv);
 int tool_stats    (int argc, char **argv);

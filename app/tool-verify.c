@@ -27,6 +27,10 @@ typedef struct {
   gpointer (*new)  (const PlScene *scene, const PlModel *model, GError **error);
   void     (*run)  (gpointer self, const PlView *view, PlReferenceResult *truth);
   void     (*free) (gpointer self);
+  /* The width / height of the picture the judge looks at, which every view
+   * is given so that the cullers' frustum is the one judged; NULL keeps
+   * the views' own aspect (pl-reference.h: 1.25). */
+  double   (*aspect) (void);
 } VerifyJudge;
 
 static gpointer
@@ -47,7 +51,7 @@ judge_2d_free (gpointer self)
   pl_reference_free (self);
 }
 
-static const VerifyJudge judge_2d = { "2d", judge_2d_new, judge_2d_run, judge_2d_free };
+static const VerifyJudge judge_2d = { "2d", judge_2d_new, judge_2d_run, judge_2d_free, NULL };
 
 #ifdef PL_HAVE_RENDER
 /* ---- the pixel judge (core/render): what the GPU shows ----
@@ -85,25 +89,16 @@ judge_pixel_free (gpointer self)
   pl_pixel_reference_free (self);
 }
 
-static const VerifyJudge judge_pixel = { "pixel", judge_pixel_new, judge_pixel_run, judge_pixel_free };
-
-/* "WxH" with both in 1..16384. */
-static gboolean
-parse_pixel_size (const char *text)
+/* The ID buffer is --size: views of its shape, not the 2D judge's 1.25. */
+static double
+judge_pixel_aspect (void)
 {
-  guint64 w = 0, h = 0;
-  char *end = NULL;
-  w = g_ascii_strtoull (text, &end, 10);
-  if (end == text || (*end != 'x' && *end != 'X'))
-    return FALSE;
-  const char *rest = end + 1;
-  h = g_ascii_strtoull (rest, &end, 10);
-  if (end == rest || *end != '\0' || w < 1 || h < 1 || w > 16384 || h > 16384)
-    return FALSE;
-  pixel_width = (guint) w;
-  pixel_height = (guint) h;
-  return TRUE;
+  return (double) pixel_width / pixel_height;
 }
+
+static const VerifyJudge judge_pixel = { "pixel", judge_pixel_new, judge_pixel_run, judge_pixel_free,
+                                         judge_pixel_aspect };
+
 #endif
 
 typedef struct {
@@ -117,6 +112,7 @@ typedef struct {
 
 typedef struct {
   guint   views;
+  double  aspect;                             /* of the views judged */
   double  visible_objects, visible_triangles, judge_ns;
   guint   containment_views;
   guint64 containment_objects;
@@ -194,6 +190,7 @@ to_json (const char *scene_path, const char *judge, guint64 seed, const char *pa
   cJSON_AddStringToObject (o, "scene", scene_path);
   cJSON_AddNumberToObject (o, "views", acc->views);
   cJSON_AddStringToObject (o, "judge", judge);
+  cJSON_AddNumberToObject (o, "aspect", acc->aspect);
   if (path)
     cJSON_AddStringToObject (o, "path", path);
   else
@@ -271,7 +268,7 @@ tool_verify (int argc, char **argv)
     { "seed", 0, 0, G_OPTION_ARG_INT64, &seed, "Seed of the random views (default 1)", "S" },
     { "path", 0, 0, G_OPTION_ARG_FILENAME, &path_file, "Use every frame of this path instead", "FILE" },
     { "pixel", 0, 0, G_OPTION_ARG_NONE, &pixel, "Judge with the pixel reference (needs the renderer)", NULL },
-    { "size", 0, 0, G_OPTION_ARG_STRING, &pixel_size, "Resolution of the pixel reference (default 320x256)", "WxH" },
+    { "size", 0, 0, G_OPTION_ARG_STRING, &pixel_size, "Resolution of the pixel reference and shape of the views (default 320x256)", "WxH" },
     { "json", 0, 0, G_OPTION_ARG_NONE, &json, "Print the result as one JSON object", NULL },
     { NULL }
   };
@@ -287,7 +284,7 @@ tool_verify (int argc, char **argv)
   if (pixel)
     {
 #ifdef PL_HAVE_RENDER
-      if (pixel_size != NULL && !parse_pixel_size (pixel_size))
+      if (pixel_size != NULL && !tool_parse_size (pixel_size, &pixel_width, &pixel_height))
         {
           g_printerr ("portolan-tool verify: --size expects WxH, for example 640x512\n");
           return 2;
@@ -350,6 +347,9 @@ tool_verify (int argc, char **argv)
         pl_reference_path_view (scene, path, (guint) i, &view);
       else
         pl_reference_random_view (scene, rand, &view);
+      if (judge->aspect != NULL)
+        view.aspect = judge->aspect ();
+      acc.aspect = view.aspect;
       verify_view (culler, checker, judge, judge_self, &view, (guint) i, sets, &truth, &acc);
     }
   g_rand_free (rand);

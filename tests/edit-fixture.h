@@ -114,3 +114,13 @@ fixture_bytes (const PlScene *s)
   gsize len;
   return pl_scene_to_data (s, &len);
 }
+
+/* Fails the test unless `s` passes pl_scene_validate(), showing why. */
+static inline void
+fixture_assert_valid (const PlScene *s)
+{
+  GError *error = NULL;
+  gboolean ok = pl_scene_validate (s, &error);
+  g_assert_no_error (error);
+  g_assert_true (ok);
+}

@@ -43,7 +43,9 @@ endforeach
 # draw tests: the plan painter and the charts (cairo, no display)
 if is_variable('portolan_draw_dep')
   foreach t : ['plan-painter', 'chart']
-    exe = executable('test-' + t, 'test-' + t + '.c', dependencies: [portolan_draw_dep])
+    # test-chart also builds the benchmark's figures (app/tool-bench-figures.c) from fixed data
+    exe = executable('test-' + t, ['test-' + t + '.c'] + (t == 'chart' ? files('../app/tool-bench-figures.c') : []),
+                     include_directories: include_directories('../app'), dependencies: [portolan_draw_dep])
     test(t, exe, env: test_env, protocol: 'tap', args: ['--tap'], suite: 'draw', timeout: 300)
   endforeach
 endif
@@ -61,6 +63,10 @@ endif
 # bench test: a tiny rendering benchmark through portolan-tool (checks keys and truth, never timing)
 if is_variable('portolan_render_dep')
   test('bench', executable('test-bench', 'test-bench.c', dependencies: [portolan_render_dep, cjson_dep]),
+       env: test_env, protocol: 'tap', args: [portolan_tool.full_path(), '--tap'], depends: portolan_tool,
+       suite: 'render', timeout: 300)
+  # verify test: portolan-tool verify --pixel, views shaped like --size
+  test('verify', executable('test-verify', 'test-verify.c', dependencies: [portolan_render_dep, cjson_dep]),
        env: test_env, protocol: 'tap', args: [portolan_tool.full_path(), '--tap'], depends: portolan_tool,
        suite: 'render', timeout: 300)
 endif
@@ -85,16 +91,20 @@ if is_variable('portolan_ui_dep')
     ui_test_deps += [xtst_dep, x11_dep]
     ui_test_args += ['-DPL_HAVE_XTEST=1']
   endif
-  test('ui', executable('test-ui', 'test-ui.c', dependencies: ui_test_deps, c_args: ui_test_args),
+  # The shared harness of the UI tests (ui-harness.h): new UI tests use ui_harness_dep.
+  ui_harness_dep = declare_dependency(
+    link_with: static_library('ui-harness', 'ui-harness.c', dependencies: ui_test_deps, c_args: ui_test_args),
+    dependencies: ui_test_deps, compile_args: ui_test_args)
+  test('ui', executable('test-ui', 'test-ui.c', dependencies: [ui_harness_dep]),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif
 # ui plan tests: the plan view, statistics and teaching mode in the running application
 if is_variable('portolan_ui_dep')
-  test('ui-plan', executable('test-ui-plan', 'test-ui-plan.c', dependencies: ui_test_deps, c_args: ui_test_args),
+  test('ui-plan', executable('test-ui-plan', 'test-ui-plan.c', dependencies: [ui_harness_dep]),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif
 # ui shell tests: side panel pages, plan width, shortcuts window, benchmark mode (runs app/portolan)
 if is_variable('portolan_ui_dep')
-  test('ui-shell', executable('test-ui-shell', 'test-ui-shell.c', dependencies: ui_test_deps, c_args: ui_test_args),
+  test('ui-shell', executable('test-ui-shell', 'test-ui-shell.c', dependencies: [ui_harness_dep]),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif

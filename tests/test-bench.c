@@ -6,7 +6,7 @@
 #include <glib/gstdio.h>
 #include <cjson/cJSON.h>
 
-#include "pl-egl.h"
+#include "tool-run.h"
 
 /* `portolan-tool bench` with rendering, run as a program on a few frames at
  * a tiny size: the JSON carries every documented key, the pixel reference
@@ -16,77 +16,27 @@
  * only the presence and the consistency of the figures is checked. The path
  * of portolan-tool is the first argument (tests/meson.build). */
 
-static const char *tool_path;
-static gboolean have_egl;
-
 static const char *const methods[] = { "none", "vfc-box", "vfc-circle", "pvs+vfc", "dv-object", "dv-polygon", "oracle" };
-
-/* Runs portolan-tool with `args` (NULL-terminated); returns the exit status
- * and the outputs (caller frees). TERM is set so that only the isatty test
- * decides whether progress is coloured. */
-static int
-run_tool (const char *const *args, char **out, char **err)
-{
-  g_autoptr (GPtrArray) argv = g_ptr_array_new ();
-  g_ptr_array_add (argv, (gpointer) tool_path);
-  for (guint i = 0; args[i]; i++)
-    g_ptr_array_add (argv, (gpointer) args[i]);
-  g_ptr_array_add (argv, NULL);
-  g_auto (GStrv) env = g_get_environ ();
-  env = g_environ_setenv (env, "TERM", "xterm-256color", TRUE);
-  env = g_environ_unsetenv (env, "NO_COLOR");
-  int status = 0;
-  g_autoptr (GError) error = NULL;
-  g_assert_true (g_spawn_sync (NULL, (char **) argv->pdata, env, G_SPAWN_DEFAULT, NULL, NULL, out, err, &status,
-                               &error));
-  g_assert_no_error (error);
-  return g_spawn_check_wait_status (status, NULL) ? 0 : WEXITSTATUS (status);
-}
-
-static char *
-resource (const char *dir, const char *name)
-{
-  const char *src = g_getenv ("PL_SOURCE_DIR");
-  return g_build_filename (src ? src : PL_SOURCE_DIR, "resources", dir, name, NULL);
-}
-
-#define REQUIRE_EGL()                                        \
-  G_STMT_START {                                             \
-    if (!have_egl)                                           \
-      {                                                      \
-        g_test_skip ("no headless EGL");                     \
-        return;                                              \
-      }                                                      \
-  } G_STMT_END
-
-static double
-number (const cJSON *o, const char *key)
-{
-  const cJSON *v = cJSON_GetObjectItemCaseSensitive (o, key);
-  if (!cJSON_IsNumber (v))
-    g_error ("key “%s” is missing or not a number", key);
-  return v->valuedouble;
-}
 
 static void
 test_json (void)
 {
-  REQUIRE_EGL ();
-  g_autofree char *scene = resource ("scenes", "department.json");
-  g_autofree char *path = resource ("paths", "department-tour.json");
+  TOOL_RUN_REQUIRE_EGL ();
+  g_autofree char *scene = tool_run_resource ("scenes", "department.json");
+  g_autofree char *path = tool_run_resource ("paths", "department-tour.json");
   const char *args[] = { "bench", scene, "--path", path, "--frames", "5", "--size", "64x48", "--truth", "--json", NULL };
   g_autofree char *out = NULL, *err = NULL;
-  int status = run_tool (args, &out, &err);
+  int status = tool_run (args, &out, &err);
   g_assert_cmpint (status, ==, 0);   /* 1 would mean a false negative */
   cJSON *o = cJSON_Parse (out);
   g_assert_nonnull (o);
-  g_assert_cmpfloat (number (o, "frames"), ==, 5);
-  g_assert_cmpfloat (number (o, "width"), ==, 64);
-  g_assert_cmpfloat (number (o, "height"), ==, 48);
-  double total = number (o, "triangles_total");
+  g_assert_cmpfloat (tool_run_number (o, "frames"), ==, 5);
+  g_assert_cmpfloat (tool_run_number (o, "width"), ==, 64);
+  g_assert_cmpfloat (tool_run_number (o, "height"), ==, 48);
+  double total = tool_run_number (o, "triangles_total");
   g_assert_cmpfloat (total, >, 1000);
-  number (o, "pvs_compute_ms");
-  number (o, "pvs_memory_bytes");
+  tool_run_number (o, "pvs_compute_ms");
+  tool_run_number (o, "pvs_memory_bytes");
   g_assert_true (cJSON_IsString (cJSON_GetObjectItem (o, "gl_renderer")));
   const cJSON *ms = cJSON_GetObjectItem (o, "methods");
   static const char *const keys[] = {
@@ -100,28 +50,28 @@ test_json (void)
       const cJSON *j = cJSON_GetObjectItemCaseSensitive (ms, methods[m]);
       g_assert_nonnull (j);
       for (guint k = 0; k < G_N_ELEMENTS (keys); k++)
-        number (j, keys[k]);
-      g_assert_cmpfloat (number (j, "false_negatives"), ==, 0);
+        tool_run_number (j, keys[k]);
+      g_assert_cmpfloat (tool_run_number (j, "false_negatives"), ==, 0);
       /* Conservative cullers draw at least what is visible. */
-      g_assert_cmpfloat (number (j, "excess_triangles"), >=, 1);
-      g_assert_cmpfloat (number (j, "excess_objects"), >=, 1);
+      g_assert_cmpfloat (tool_run_number (j, "excess_triangles"), >=, 1);
+      g_assert_cmpfloat (tool_run_number (j, "excess_objects"), >=, 1);
     }
   const cJSON *none = cJSON_GetObjectItem (ms, "none"), *oracle = cJSON_GetObjectItem (ms, "oracle");
   const cJSON *dvp = cJSON_GetObjectItem (ms, "dv-polygon");
-  g_assert_cmpfloat (number (none, "triangles_drawn_mean"), ==, total);
-  g_assert_cmpfloat (number (none, "triangles_culled_pct"), ==, 0);
-  g_assert_cmpfloat (number (none, "speedup_vs_none"), ==, 1);
-  g_assert_cmpfloat (number (oracle, "frame_time_vs_oracle"), ==, 1);
+  g_assert_cmpfloat (tool_run_number (none, "triangles_drawn_mean"), ==, total);
+  g_assert_cmpfloat (tool_run_number (none, "triangles_culled_pct"), ==, 0);
+  g_assert_cmpfloat (tool_run_number (none, "speedup_vs_none"), ==, 1);
+  g_assert_cmpfloat (tool_run_number (oracle, "frame_time_vs_oracle"), ==, 1);
   /* The oracle draws exactly the visible triangles, at no culling cost. */
-  g_assert_cmpfloat (number (oracle, "excess_triangles"), ==, 1);
-  g_assert_cmpfloat (number (oracle, "excess_objects"), ==, 1);
-  g_assert_cmpfloat (number (oracle, "median_cull_us"), ==, 0);
-  g_assert_cmpfloat (number (oracle, "triangles_drawn_mean"), <=, number (dvp, "triangles_drawn_mean"));
-  g_assert_cmpfloat (number (oracle, "triangles_drawn_mean"), >, 0);
+  g_assert_cmpfloat (tool_run_number (oracle, "excess_triangles"), ==, 1);
+  g_assert_cmpfloat (tool_run_number (oracle, "excess_objects"), ==, 1);
+  g_assert_cmpfloat (tool_run_number (oracle, "median_cull_us"), ==, 0);
+  g_assert_cmpfloat (tool_run_number (oracle, "triangles_drawn_mean"), <=, tool_run_number (dvp, "triangles_drawn_mean"));
+  g_assert_cmpfloat (tool_run_number (oracle, "triangles_drawn_mean"), >, 0);
   const cJSON *claims = cJSON_GetObjectItem (o, "claims");
-  g_assert_cmpfloat (number (claims, "false_negatives"), ==, 0);
-  number (claims, "best_dv_speedup_vs_none");
-  number (claims, "best_dv_frame_time_vs_oracle");
+  g_assert_cmpfloat (tool_run_number (claims, "false_negatives"), ==, 0);
+  tool_run_number (claims, "best_dv_speedup_vs_none");
+  tool_run_number (claims, "best_dv_frame_time_vs_oracle");
   /* Progress went to stderr, plain: stderr is a pipe, not a terminal. */
   g_assert_nonnull (strstr (err, "bench: tours, 7 methods taking turns: done in "));
   g_assert_null (strchr (err, '\033'));
@@ -140,9 +90,9 @@ count_lines (const char *text)
 static void
 test_csv_and_charts (void)
 {
-  REQUIRE_EGL ();
-  g_autofree char *scene = resource ("scenes", "department.json");
-  g_autofree char *path = resource ("paths", "department-tour.json");
+  TOOL_RUN_REQUIRE_EGL ();
+  g_autofree char *scene = tool_run_resource ("scenes", "department.json");
+  g_autofree char *path = tool_run_resource ("paths", "department-tour.json");
   g_autoptr (GError) error = NULL;
   g_autofree char *dir = g_dir_make_tmp ("pl-bench-XXXXXX", &error);
   g_assert_no_error (error);
@@ -152,7 +102,7 @@ test_csv_and_charts (void)
                          "--methods", "none,vfc-box,vfc-circle,dv-object,dv-polygon,oracle",
                          "--lighting", "sw", "--repeat", "2", "--csv", csv, "--svg", charts, NULL };
   g_autofree char *out = NULL, *err = NULL;
-  g_assert_cmpint (run_tool (args, &out, &err), ==, 0);
+  g_assert_cmpint (tool_run (args, &out, &err), ==, 0);
   /* The human table names every method that ran, and the claims. */
   for (guint m = 0; m < G_N_ELEMENTS (methods); m++)
     if (strcmp (methods[m], "pvs+vfc") != 0)
@@ -192,8 +142,8 @@ test_csv_and_charts (void)
 static void
 test_usage_errors (void)
 {
-  g_autofree char *scene = resource ("scenes", "department.json");
-  g_autofree char *path = resource ("paths", "department-tour.json");
+  g_autofree char *scene = tool_run_resource ("scenes", "department.json");
+  g_autofree char *path = tool_run_resource ("paths", "department-tour.json");
   const char *bad_size[] = { "bench", scene, "--path", path, "--size", "64", NULL };
   const char *bad_method[] = { "bench", scene, "--path", path, "--methods", "dv-object,oracle,nope", NULL };
   const char *bad_lighting[] = { "bench", scene, "--path", path, "--lighting", "gpu", NULL };
@@ -202,7 +152,7 @@ test_usage_errors (void)
   for (guint i = 0; i < G_N_ELEMENTS (cases); i++)
     {
       g_autofree char *out = NULL, *err = NULL;
-      g_assert_cmpint (run_tool (cases[i], &out, &err), ==, 2);
+      g_assert_cmpint (tool_run (cases[i], &out, &err), ==, 2);
       g_assert_cmpstr (out, ==, "");
       g_assert_nonnull (strstr (err, "portolan-tool bench:"));
     }
@@ -212,15 +162,7 @@ int
 main (int argc, char **argv)
 {
   g_test_init (&argc, &argv, NULL);
-  if (argc < 2)
-    g_error ("usage: test-bench PATH-TO-portolan-tool");
-  tool_path = argv[1];
-  /* The tool needs headless EGL; probe it here so that a machine without it
-   * skips instead of failing. The display is never terminated (PLATFORM.md). */
-  g_autoptr (GError) error = NULL;
-  PlEglContext *ctx = pl_egl_context_new (&error);
-  have_egl = ctx != NULL;
-  pl_egl_context_free (ctx);
+  tool_run_init (argc, argv, "test-bench");
   g_test_add_func ("/bench/render/json", test_json);
   g_test_add_func ("/bench/render/csv-and-charts", test_csv_and_charts);
   g_test_add_func ("/bench/render/usage-errors", test_usage_errors);

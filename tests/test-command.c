@@ -34,15 +34,6 @@ assert_derived_equal (const PlScene *a, const PlScene *b)
     }
 }
 
-static void
-assert_valid (const PlScene *s)
-{
-  GError *error = NULL;
-  gboolean ok = pl_scene_validate (s, &error);
-  g_assert_no_error (error);
-  g_assert_true (ok);
-}
-
 /* Builders of one command each against the fixture. */
 static PlCommand *
 build_move (PlScene *s)
@@ -159,7 +150,7 @@ test_do_undo (gconstpointer data)
   g_assert_cmpint (pl_command_get_kind (c), ==, cc->kind);
   pl_undo_stack_push (stack, s, c, &changes);
   g_assert_cmpint (changes.flags, ==, cc->flags);
-  assert_valid (s);
+  fixture_assert_valid (s);
   g_autofree char *after = fixture_bytes (s);
   g_assert_cmpstr (after, !=, before);
   g_autoptr (PlScene) edited = pl_scene_copy (s);
@@ -201,7 +192,7 @@ test_sequence (void)
       PlCommand *c = command_cases[order[i]].build (s);
       g_assert_nonnull (c);
       pl_undo_stack_push (stack, s, c, NULL);
-      assert_valid (s);
+      fixture_assert_valid (s);
     }
   g_assert_cmpuint (pl_undo_stack_depth (stack), ==, G_N_ELEMENTS (order));
   while (pl_undo_stack_undo (stack, s, NULL))

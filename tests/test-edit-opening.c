@@ -10,15 +10,6 @@
 #include "pl-model.h"
 #include "edit-fixture.h"
 
-static void
-assert_valid (const PlScene *s)
-{
-  GError *error = NULL;
-  gboolean ok = pl_scene_validate (s, &error);
-  g_assert_no_error (error);
-  g_assert_true (ok);
-}
-
 static PlCommand *
 plan_cut (PlScene *s, PlOpeningKind kind, double x, double y, PlOpeningCut *cut)
 {
@@ -60,7 +51,7 @@ test_door_splits_wall (void)
   pl_command_do (c, s, &changes);
   g_assert_true (pl_changes_need_rebuild (&changes));
   pl_changes_clear (&changes);
-  assert_valid (s);
+  fixture_assert_valid (s);
 
   g_assert_cmpuint (s->walls.n, ==, n_walls + 1);
   g_assert_cmpuint (s->openings.n, ==, n_openings + 1);
@@ -100,7 +91,7 @@ test_door_splits_wall (void)
 
   g_autofree char *after = fixture_bytes (s);
   pl_command_undo (c, s, NULL);
-  assert_valid (s);
+  fixture_assert_valid (s);
   g_assert_cmpuint (s->walls.n, ==, n_walls);
   g_assert_cmpuint (s->portals.n, ==, n_portals);
   g_assert_false (cell_has_portal (s, 1, n_portals));
@@ -125,7 +116,7 @@ test_window_outside (void)
   pl_opening_result_clear (&r);
 
   pl_command_do (c, s, NULL);
-  assert_valid (s);
+  fixture_assert_valid (s);
   g_assert_cmpuint (s->portals.n, ==, n_portals);
   const PlOpening *o = &s->openings.v[s->openings.n - 1];
   g_assert_cmpint (o->kind, ==, PL_OPENING_WINDOW);
@@ -144,7 +135,7 @@ test_slides_past_door (void)
   /* Door 0 covers [1.5, 2.4]; the nearer free place keeps a jamb before it. */
   g_assert_cmpfloat_with_epsilon (cut.opening.offset, 1.5 - PL_OPENING_JAMB - 0.9, 1e-12);
   pl_command_do (c, s, NULL);
-  assert_valid (s);
+  fixture_assert_valid (s);
   const PlOpening *o = &s->openings.v[s->openings.n - 1];
   g_assert_cmpuint (o->wall, ==, s->openings.v[0].wall);
   g_assert_cmpfloat (o->offset + o->width + PL_OPENING_JAMB, <=, s->openings.v[0].offset + 1e-12);
@@ -193,7 +184,7 @@ test_full_wall (void)
   pl_command_do (c1, s, NULL);
   g_autoptr (PlCommand) c2 = plan_cut (s, PL_OPENING_DOOR, 4.0, 3.3, &cut);
   pl_command_do (c2, s, NULL);
-  assert_valid (s);
+  fixture_assert_valid (s);
 
   PlOpeningSpec spec;
   GError *error = NULL;
@@ -218,7 +209,7 @@ test_shrinks (void)
   g_assert_cmpfloat_with_epsilon (cut.opening.offset, 4.0 + PL_OPENING_JAMB, 1e-12);
   g_autoptr (PlCommand) c = pl_edit_opening_command (s, &cut);
   pl_command_do (c, s, NULL);
-  assert_valid (s);
+  fixture_assert_valid (s);
 }
 
 int

@@ -6,18 +6,11 @@
 #define G_LOG_DOMAIN "test-ui-plan"
 #include "config.h"
 
-#include <locale.h>
 #include <math.h>
 #include <string.h>
-#include <glib/gstdio.h>
 #include <gtk/gtk.h>
-#ifdef PL_HAVE_XTEST
-#include <gdk/x11/gdkx.h>
-#include <X11/extensions/XTest.h>
-#endif
 
-#include "pl-application.h"
-#include "pl-window.h"
+#include "ui-harness.h"
 #include "pl-plan-view.h"
 #include "pl-stats-panel.h"
 #include "pl-teaching-panel.h"
@@ -25,38 +18,9 @@
 #include "pl-placement.h"
 #include "pl-edit-opening.h"
 
-static PlApplication *app;
-static PlWindow *window;
-static char *tmp_dir;
-
-static PlDocument *doc (void) { return pl_window_get_document (window); }
-static PlGlView *gl (void) { return pl_window_get_gl_view (window); }
-static PlScene *scene (void) { return pl_document_get_scene (doc ()); }
-
-static GtkWidget *
-slot_child (const char *slot)
-{
-  GtkWidget *w = gtk_widget_get_first_child (GTK_WIDGET (pl_window_get_slot (window, slot)));
-  g_assert_nonnull (w);
-  return w;
-}
-
-static PlPlanView *plan (void) { return PL_PLAN_VIEW (slot_child ("plan_view_slot")); }
-static PlStatsPanel *stats (void) { return PL_STATS_PANEL (slot_child ("stats_slot")); }
-static PlTeachingPanel *teaching (void) { return PL_TEACHING_PANEL (slot_child ("teaching_slot")); }
-
-static void
-iterate_until (gboolean (*cond) (gpointer), gpointer data, double seconds, const char *what)
-{
-  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
-  while (!cond (data))
-    {
-      if (g_get_monotonic_time () > end)
-        g_error ("timed out waiting for %s", what);
-      g_main_context_iteration (NULL, FALSE);
-      g_usleep (1000);
-    }
-}
+static PlPlanView *plan (void) { return PL_PLAN_VIEW (pl_ui_slot_child ("plan_view_slot")); }
+static PlStatsPanel *stats (void) { return PL_STATS_PANEL (pl_ui_slot_child ("stats_slot")); }
+static PlTeachingPanel *teaching (void) { return PL_TEACHING_PANEL (pl_ui_slot_child ("teaching_slot")); }
 
 static gboolean
 plan_draws_reach (gpointer data)
@@ -70,49 +34,14 @@ next_plan_draw (void)
 {
   guint target = pl_plan_view_get_draw_count (plan ()) + 1;
   gtk_widget_queue_draw (GTK_WIDGET (plan ()));
-  iterate_until (plan_draws_reach, GUINT_TO_POINTER (target), 20, "the plan to draw");
-}
-
-static gboolean
-gl_frames_reach (gpointer data)
-{
-  return pl_gl_view_get_frame_count (gl ()) >= GPOINTER_TO_UINT (data);
-}
-
-static void
-next_gl_frame (void)
-{
-  guint target = pl_gl_view_get_frame_count (gl ()) + 1;
-  gtk_gl_area_queue_render (GTK_GL_AREA (gl ()));
-  iterate_until (gl_frames_reach, GUINT_TO_POINTER (target), 20, "a 3D frame");
-}
-
-static void
-activate (const char *action, GVariant *param)
-{
-  g_assert_true (gtk_widget_activate_action_variant (GTK_WIDGET (window), action, param));
-}
-
-static GdkTexture *
-snapshot_widget (GtkWidget *widget)
-{
-  GdkPaintable *paintable = gtk_widget_paintable_new (widget);
-  int w = gtk_widget_get_width (widget), h = gtk_widget_get_height (widget);
-  GtkSnapshot *snapshot = gtk_snapshot_new ();
-  gdk_paintable_snapshot (paintable, GDK_SNAPSHOT (snapshot), w, h);
-  GskRenderNode *node = gtk_snapshot_free_to_node (snapshot);
-  g_assert_nonnull (node);
-  GskRenderer *renderer = gtk_native_get_renderer (gtk_widget_get_native (widget));
-  GdkTexture *texture = gsk_renderer_render_texture (renderer, node, &GRAPHENE_RECT_INIT (0, 0, w, h));
-  gsk_render_node_unref (node);
-  g_object_unref (paintable);
-  return texture;
+  pl_ui_iterate_until (plan_draws_reach, GUINT_TO_POINTER (target), 20, "the plan to draw");
 }
 
 static gboolean
 ready (gpointer data)
 {
-  return scene () != NULL && pl_gl_view_get_frame_count (gl ()) > 0 && pl_plan_view_get_draw_count (plan ()) > 0 &&
+  return pl_ui_scene () != NULL && pl_gl_view_get_frame_count (pl_ui_gl_view ()) > 0 &&
+         pl_plan_view_get_draw_count (plan ()) > 0 &&
          gtk_widget_get_width (GTK_WIDGET (plan ())) > 100;
 }
 
@@ -121,7 +50,7 @@ ready (gpointer data)
 static void
 test_startup (void)
 {
-  iterate_until (ready, NULL, 60, "the department and its plan");
+  pl_ui_iterate_until (ready, NULL, 60, "the department and its plan");
   next_plan_draw ();
   double us;
   const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), &us);
@@ -130,7 +59,7 @@ test_startup (void)
   g_assert_nonnull (f->set);
   g_assert_nonnull (f->trace);
   guint cells[8];
-  guint n = pl_scene_locate (scene (), f->view->storey, pl_vec2 (f->view->eye.x, f->view->eye.y), cells, 8);
+  guint n = pl_scene_locate (pl_ui_scene (), f->view->storey, pl_vec2 (f->view->eye.x, f->view->eye.y), cells, 8);
   g_assert_cmpuint (n, >, 0);
   g_assert_cmpint (pl_plan_cell_mark (f, cells[0]), ==, PL_PLAN_MARK_VISIBLE);
   g_test_message ("plan of %d×%d drawn in %.0f µs", gtk_widget_get_width (GTK_WIDGET (plan ())),
@@ -145,7 +74,7 @@ test_pixels (void)
 {
   next_plan_draw ();
   GtkWidget *w = GTK_WIDGET (plan ());
-  g_autoptr (GdkTexture) tex = snapshot_widget (w);
+  g_autoptr (GdkTexture) tex = pl_ui_snapshot_widget (w);
   int tw = gdk_texture_get_width (tex), th = gdk_texture_get_height (tex);
   g_autofree guchar *px = g_malloc ((gsize) tw * th * 4);
   gdk_texture_download (tex, px, (gsize) tw * 4);
@@ -181,10 +110,10 @@ test_live (void)
 {
   next_plan_draw ();
   guint before = pl_plan_view_get_draw_count (plan ());
-  g_assert_true (pl_gl_view_walk (gl (), 0.3, 0) || pl_gl_view_walk (gl (), -0.3, 0));
-  iterate_until (plan_draws_reach, GUINT_TO_POINTER (before + 1), 10, "the plan to follow the viewer");
+  g_assert_true (pl_gl_view_walk (pl_ui_gl_view (), 0.3, 0) || pl_gl_view_walk (pl_ui_gl_view (), -0.3, 0));
+  pl_ui_iterate_until (plan_draws_reach, GUINT_TO_POINTER (before + 1), 10, "the plan to follow the viewer");
   PlView v;
-  pl_gl_view_get_view (gl (), &v);
+  pl_gl_view_get_view (pl_ui_gl_view (), &v);
   const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
   g_assert_cmpfloat_with_epsilon (f->view->eye.x, v.eye.x, 1e-9);
   g_assert_cmpfloat_with_epsilon (f->view->eye.y, v.eye.y, 1e-9);
@@ -195,7 +124,7 @@ test_live (void)
 static gboolean
 pvs_ready (gpointer data)
 {
-  return pl_document_get_pvs (doc ()) != NULL && !pl_document_is_computing_pvs (doc ());
+  return pl_document_get_pvs (pl_ui_document ()) != NULL && !pl_document_is_computing_pvs (pl_ui_document ());
 }
 
 static void
@@ -203,18 +132,18 @@ test_overlay (void)
 {
   g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.overlay", "s", "pvs"));
   g_assert_cmpint (pl_plan_view_get_overlay (plan ()), ==, PL_PLAN_OVERLAY_PVS);
-  iterate_until (pvs_ready, NULL, 120, "the PVS");
+  pl_ui_iterate_until (pvs_ready, NULL, 120, "the PVS");
   /* Look back down the length of the building so the frustum leaves part of the PVS out. */
   PlView v;
-  pl_gl_view_get_view (gl (), &v);
-  pl_gl_view_set_camera (gl (), v.eye, v.yaw + G_PI, 0);
+  pl_gl_view_get_view (pl_ui_gl_view (), &v);
+  pl_gl_view_set_camera (pl_ui_gl_view (), v.eye, v.yaw + G_PI, 0);
   next_plan_draw ();
   const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
   g_assert_cmpint (f->overlay, ==, PL_PLAN_OVERLAY_PVS);
   g_assert_cmpint (f->set->method, ==, PL_CULL_PVS_VFC);
   g_assert_nonnull (f->pvs_cells);
   guint marks[4] = { 0 };
-  for (guint c = 0; c < scene ()->cells.n; c++)
+  for (guint c = 0; c < pl_ui_scene ()->cells.n; c++)
     marks[pl_plan_cell_mark (f, c)]++;
   g_test_message ("PVS overlay: %u drawn, %u in the PVS only, %u culled", marks[PL_PLAN_MARK_VISIBLE],
                   marks[PL_PLAN_MARK_PVS], marks[PL_PLAN_MARK_CULLED]);
@@ -239,7 +168,7 @@ test_zoom (void)
   g_assert_true (gtk_widget_activate_action (w, "plan.fit", NULL));
   g_assert_cmpfloat_with_epsilon (t->scale, fitted, fitted * 1e-9);
   PlBox2 box, shown;
-  pl_plan_storey_bounds (scene (), pl_plan_view_get_storey (plan ()), &box);
+  pl_plan_storey_bounds (pl_ui_scene (), pl_plan_view_get_storey (plan ()), &box);
   pl_plan_transform_world_box (t, &shown);
   g_assert_cmpfloat (shown.min.x, <=, box.min.x);
   g_assert_cmpfloat (shown.max.x, >=, box.max.x);
@@ -250,50 +179,6 @@ test_zoom (void)
 /* ---- real input ---- */
 
 #ifdef PL_HAVE_XTEST
-static Display *
-xdisplay (void)
-{
-  GdkDisplay *display = gtk_widget_get_display (GTK_WIDGET (window));
-  return GDK_IS_X11_DISPLAY (display) ? gdk_x11_display_get_xdisplay (display) : NULL;
-}
-
-/* Moves the X pointer to plan-view point (x, y). */
-static void
-pointer_to (double x, double y)
-{
-  Display *xd = xdisplay ();
-  double sx, sy;
-  gtk_native_get_surface_transform (GTK_NATIVE (window), &sx, &sy);
-  graphene_point_t p;
-  g_assert_true (gtk_widget_compute_point (GTK_WIDGET (plan ()), GTK_WIDGET (window),
-                                           &GRAPHENE_POINT_INIT ((float) x, (float) y), &p));
-  Window child;
-  int rx, ry;
-  XTranslateCoordinates (xd, gdk_x11_surface_get_xid (gtk_native_get_surface (GTK_NATIVE (window))),
-                         DefaultRootWindow (xd), (int) lround (p.x + sx), (int) lround (p.y + sy), &rx, &ry, &child);
-  XTestFakeMotionEvent (xd, -1, rx, ry, CurrentTime);
-  XFlush (xd);
-}
-
-static void
-button (guint b, gboolean press)
-{
-  XTestFakeButtonEvent (xdisplay (), b, press, CurrentTime);
-  XFlush (xdisplay ());
-}
-
-/* Lets the events arrive. */
-static void
-settle (double seconds)
-{
-  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
-  while (g_get_monotonic_time () < end)
-    {
-      g_main_context_iteration (NULL, FALSE);
-      g_usleep (1000);
-    }
-}
-
 static PlVec2
 screen_of (PlVec2 world)
 {
@@ -319,17 +204,17 @@ zoom_on (PlVec2 p, double px)
   PlVec2 s = screen_of (p);
   g_assert_true (inside_plan (s));
   double cx = gtk_widget_get_width (GTK_WIDGET (pv)) / 2.0, cy = gtk_widget_get_height (GTK_WIDGET (pv)) / 2.0;
-  pointer_to (s.x, s.y);
-  settle (0.05);
-  button (2, TRUE);
-  settle (0.05);
+  pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x, s.y);
+  pl_ui_settle (0.05);
+  pl_ui_button (2, TRUE);
+  pl_ui_settle (0.05);
   for (int i = 1; i <= 8; i++)
     {
-      pointer_to (s.x + (cx - s.x) * i / 8, s.y + (cy - s.y) * i / 8);
-      settle (0.02);
+      pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x + (cx - s.x) * i / 8, s.y + (cy - s.y) * i / 8);
+      pl_ui_settle (0.02);
     }
-  button (2, FALSE);
-  settle (0.1);
+  pl_ui_button (2, FALSE);
+  pl_ui_settle (0.1);
   /* The pan follows the pointer to within the rounding of root coordinates. */
   PlVec2 now = screen_of (p);
   g_assert_cmpfloat (fabs (now.x - cx), <, 8);
@@ -339,54 +224,42 @@ zoom_on (PlVec2 p, double px)
   g_assert_true (inside_plan (screen_of (p)));
 }
 
-static gboolean
-door_is (gpointer data)
-{
-  const gboolean *want = data;
-  return scene ()->openings.v[want[1]].open == want[0];
-}
-
 /* A click on a door in the plan opens or closes it (one undo step). */
 static void
 test_click_door (void)
 {
-  if (xdisplay () == NULL)
-    {
-      g_test_skip ("not an X11 display");
-      return;
-    }
+  PL_UI_REQUIRE_INPUT ();
   guint storey = pl_plan_view_get_storey (plan ());
   gint door = -1;
   PlVec2 a, b;
-  for (guint o = 0; o < scene ()->openings.n && door < 0; o++)
-    if (scene ()->openings.v[o].kind == PL_OPENING_DOOR && scene ()->walls.v[scene ()->openings.v[o].wall].storey == storey)
+  for (guint o = 0; o < pl_ui_scene ()->openings.n && door < 0; o++)
+    if (pl_ui_scene ()->openings.v[o].kind == PL_OPENING_DOOR &&
+        pl_ui_scene ()->walls.v[pl_ui_scene ()->openings.v[o].wall].storey == storey)
       door = (gint) o;
   g_assert_cmpint (door, >=, 0);
-  pl_scene_opening_segment (scene (), (guint) door, &a, &b);
+  pl_scene_opening_segment (pl_ui_scene (), (guint) door, &a, &b);
   PlVec2 mid = pl_vec2_lerp (a, b, 0.5);
   zoom_on (mid, 40);
   PlVec2 s = screen_of (mid);
   g_assert_true (inside_plan (s));
-  gboolean was_open = scene ()->openings.v[door].open;
-  guint depth = pl_document_can_undo (doc ());
-  pointer_to (s.x, s.y);
-  settle (0.05);
-  button (1, TRUE);
-  button (1, FALSE);
-  gboolean want[2] = { !was_open, (gboolean) door };
-  iterate_until (door_is, want, 10, "the click to toggle the door");
-  g_assert_true (pl_document_can_undo (doc ()));
-  activate ("win.undo", NULL);
-  g_assert_cmpint (scene ()->openings.v[door].open, ==, was_open);
-  g_assert_cmpint (pl_document_can_undo (doc ()), ==, depth);
-  settle (0.3);   /* past the double-click time */
+  gboolean was_open = pl_ui_scene ()->openings.v[door].open;
+  guint depth = pl_document_can_undo (pl_ui_document ());
+  pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x, s.y);
+  pl_ui_settle (0.05);
+  pl_ui_click (1, 1);
+  pl_ui_wait_opening ((guint) door, !was_open, 10, "the click to toggle the door");
+  g_assert_true (pl_document_can_undo (pl_ui_document ()));
+  pl_ui_activate ("win.undo", NULL);
+  g_assert_cmpint (pl_ui_scene ()->openings.v[door].open, ==, was_open);
+  g_assert_cmpint (pl_document_can_undo (pl_ui_document ()), ==, depth);
+  pl_ui_settle (0.3);   /* past the double-click time */
 }
 
 /* A piece on the floor with room around it, away from walls. */
 static gint
 free_standing_object (guint storey)
 {
-  PlScene *s = scene ();
+  PlScene *s = pl_ui_scene ();
   for (guint i = 0; i < s->objects.n; i++)
     {
       const PlObject *o = &s->objects.v[i];
@@ -424,54 +297,46 @@ free_standing_object (guint storey)
 static void
 test_drag_object (void)
 {
-  if (xdisplay () == NULL)
-    {
-      g_test_skip ("not an X11 display");
-      return;
-    }
+  PL_UI_REQUIRE_INPUT ();
   guint storey = pl_plan_view_get_storey (plan ());
   gint object = free_standing_object (storey);
   g_assert_cmpint (object, >=, 0);
-  PlVec3 start = scene ()->objects.v[object].position;
+  PlVec3 start = pl_ui_scene ()->objects.v[object].position;
   PlVec2 c = pl_vec2 (start.x, start.y);
   zoom_on (c, 60);
-  gboolean could_undo = pl_document_can_undo (doc ());
+  gboolean could_undo = pl_document_can_undo (pl_ui_document ());
   PlVec2 s = screen_of (c);
   double step = 0.5 * pl_plan_view_get_transform (plan ())->scale / 10;
-  pointer_to (s.x, s.y);
-  settle (0.05);
-  button (1, TRUE);
-  settle (0.05);
+  pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x, s.y);
+  pl_ui_settle (0.05);
+  pl_ui_button (1, TRUE);
+  pl_ui_settle (0.05);
   for (int i = 1; i <= 10; i++)
     {
-      pointer_to (s.x + step * i, s.y);
-      settle (0.03);
+      pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x + step * i, s.y);
+      pl_ui_settle (0.03);
     }
-  button (1, FALSE);
-  settle (0.2);
-  PlVec3 end = scene ()->objects.v[object].position;
+  pl_ui_button (1, FALSE);
+  pl_ui_settle (0.2);
+  PlVec3 end = pl_ui_scene ()->objects.v[object].position;
   g_test_message ("object %d dragged from (%.3f, %.3f) to (%.3f, %.3f)", object, start.x, start.y, end.x, end.y);
   g_assert_cmpfloat (end.x - start.x, >, 0.3);
   g_assert_cmpfloat (fabs (end.y - start.y), <, 0.05);
-  g_assert_cmpint (pl_document_get_selected (doc ()), ==, object);
+  g_assert_cmpint (pl_document_get_selected (pl_ui_document ()), ==, object);
   /* One step, whatever the number of motion events. */
-  activate ("win.undo", NULL);
-  PlVec3 back = scene ()->objects.v[object].position;
+  pl_ui_activate ("win.undo", NULL);
+  PlVec3 back = pl_ui_scene ()->objects.v[object].position;
   g_assert_cmpfloat (back.x, ==, start.x);
   g_assert_cmpfloat (back.y, ==, start.y);
-  g_assert_cmpint (pl_document_can_undo (doc ()), ==, could_undo);
+  g_assert_cmpint (pl_document_can_undo (pl_ui_document ()), ==, could_undo);
 }
 
 /* With the door tool a click on a wall cuts a door there (win.cut-opening). */
 static void
 test_cut_door (void)
 {
-  if (xdisplay () == NULL)
-    {
-      g_test_skip ("not an X11 display");
-      return;
-    }
-  PlScene *s = scene ();
+  PL_UI_REQUIRE_INPUT ();
+  PlScene *s = pl_ui_scene ();
   guint storey = pl_plan_view_get_storey (plan ());
   PlOpeningSpec spec;
   pl_opening_spec_init (&spec, PL_OPENING_DOOR);
@@ -493,18 +358,17 @@ test_cut_door (void)
   g_assert_true (found);
   zoom_on (where, 40);
   guint openings = s->openings.n, portals = s->portals.n;
-  activate ("win.tool", g_variant_new_string ("door"));
+  pl_ui_activate ("win.tool", g_variant_new_string ("door"));
   PlVec2 p = screen_of (where);
-  pointer_to (p.x, p.y);
-  settle (0.05);
-  button (1, TRUE);
-  button (1, FALSE);
-  settle (0.3);
-  activate ("win.tool", g_variant_new_string ("select"));
-  g_assert_cmpuint (scene ()->openings.n, ==, openings + 1);
-  g_assert_cmpuint (scene ()->portals.n, ==, portals + 1);
-  activate ("win.undo", NULL);
-  g_assert_cmpuint (scene ()->openings.n, ==, openings);
+  pl_ui_pointer_to (GTK_WIDGET (plan ()), p.x, p.y);
+  pl_ui_settle (0.05);
+  pl_ui_click (1, 1);
+  pl_ui_settle (0.3);
+  pl_ui_activate ("win.tool", g_variant_new_string ("select"));
+  g_assert_cmpuint (pl_ui_scene ()->openings.n, ==, openings + 1);
+  g_assert_cmpuint (pl_ui_scene ()->portals.n, ==, portals + 1);
+  pl_ui_activate ("win.undo", NULL);
+  g_assert_cmpuint (pl_ui_scene ()->openings.n, ==, openings);
   g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.fit", NULL));
 }
 
@@ -512,34 +376,25 @@ test_cut_door (void)
 static void
 test_keys (void)
 {
-  if (xdisplay () == NULL)
-    {
-      g_test_skip ("not an X11 display");
-      return;
-    }
+  PL_UI_REQUIRE_INPUT ();
   guint storey = pl_plan_view_get_storey (plan ());
   gint object = free_standing_object (storey);
   g_assert_cmpint (object, >=, 0);
-  guint n = scene ()->objects.n;
-  double yaw = scene ()->objects.v[object].yaw;
-  pl_document_set_selected (doc (), object);
+  guint n = pl_ui_scene ()->objects.n;
+  double yaw = pl_ui_scene ()->objects.v[object].yaw;
+  pl_document_set_selected (pl_ui_document (), object);
   gtk_widget_grab_focus (GTK_WIDGET (plan ()));
-  settle (0.05);
-  Display *xd = xdisplay ();
-  XTestFakeKeyEvent (xd, XKeysymToKeycode (xd, XK_r), True, CurrentTime);
-  XTestFakeKeyEvent (xd, XKeysymToKeycode (xd, XK_r), False, CurrentTime);
-  XFlush (xd);
-  settle (0.2);
-  g_assert_cmpfloat (fabs (remainder (scene ()->objects.v[object].yaw - yaw, 2 * G_PI)), >, 0.1);
-  XTestFakeKeyEvent (xd, XKeysymToKeycode (xd, XK_Delete), True, CurrentTime);
-  XTestFakeKeyEvent (xd, XKeysymToKeycode (xd, XK_Delete), False, CurrentTime);
-  XFlush (xd);
-  settle (0.2);
-  g_assert_cmpuint (scene ()->objects.n, ==, n - 1);
-  activate ("win.undo", NULL);
-  activate ("win.undo", NULL);
-  g_assert_cmpuint (scene ()->objects.n, ==, n);
-  g_assert_cmpfloat (scene ()->objects.v[object].yaw, ==, yaw);
+  pl_ui_settle (0.05);
+  pl_ui_key_tap (GDK_KEY_r);
+  pl_ui_settle (0.2);
+  g_assert_cmpfloat (fabs (remainder (pl_ui_scene ()->objects.v[object].yaw - yaw, 2 * G_PI)), >, 0.1);
+  pl_ui_key_tap (GDK_KEY_Delete);
+  pl_ui_settle (0.2);
+  g_assert_cmpuint (pl_ui_scene ()->objects.n, ==, n - 1);
+  pl_ui_activate ("win.undo", NULL);
+  pl_ui_activate ("win.undo", NULL);
+  g_assert_cmpuint (pl_ui_scene ()->objects.n, ==, n);
+  g_assert_cmpfloat (pl_ui_scene ()->objects.v[object].yaw, ==, yaw);
   g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.fit", NULL));
 }
 #endif
@@ -548,17 +403,17 @@ test_keys (void)
 static void
 test_teaching (void)
 {
-  pl_gl_view_reset_camera (gl ());
-  next_gl_frame ();
-  activate ("win.trace-capture", NULL);
+  pl_gl_view_reset_camera (pl_ui_gl_view ());
+  pl_ui_next_gl_frame ();
+  pl_ui_activate ("win.trace-capture", NULL);
   const PlDvTrace *trace = pl_teaching_panel_get_trace (teaching ());
   g_assert_nonnull (trace);
   guint n = pl_dv_trace_n_steps (trace);
   g_test_message ("the captured frame has %u steps", n);
   g_assert_cmpuint (n, >, 2);
   g_assert_cmpint (pl_teaching_panel_get_step (teaching ()), ==, 0);
-  activate ("win.trace-next", NULL);
-  activate ("win.trace-next", NULL);
+  pl_ui_activate ("win.trace-next", NULL);
+  pl_ui_activate ("win.trace-next", NULL);
   g_assert_cmpint (pl_teaching_panel_get_step (teaching ()), ==, 2);
   next_plan_draw ();
   const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
@@ -567,27 +422,27 @@ test_teaching (void)
   const char *text = pl_teaching_panel_get_description (teaching ());
   g_test_message ("step 3: %s", text);
   const PlDvStep *st = pl_dv_trace_get_step (trace, 2);
-  g_assert_nonnull (strstr (text, scene ()->cells.v[st->cell].name));
-  activate ("win.trace-prev", NULL);
+  g_assert_nonnull (strstr (text, pl_ui_scene ()->cells.v[st->cell].name));
+  pl_ui_activate ("win.trace-prev", NULL);
   g_assert_cmpint (pl_teaching_panel_get_step (teaching ()), ==, 1);
   /* At the last step there is no next. */
   pl_teaching_panel_set_step (teaching (), n - 1);
-  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "trace-next"));
-  g_assert_true (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "trace-prev"));
+  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (pl_ui_window ()), "trace-next"));
+  g_assert_true (g_action_group_get_action_enabled (G_ACTION_GROUP (pl_ui_window ()), "trace-prev"));
   /* An edit re-records the same frame. */
   gint door = -1;
-  for (guint o = 0; o < scene ()->openings.n && door < 0; o++)
-    if (scene ()->openings.v[o].kind == PL_OPENING_DOOR)
+  for (guint o = 0; o < pl_ui_scene ()->openings.n && door < 0; o++)
+    if (pl_ui_scene ()->openings.v[o].kind == PL_OPENING_DOOR)
       door = (gint) o;
-  activate ("win.toggle-door", g_variant_new_uint32 ((guint) door));
+  pl_ui_activate ("win.toggle-door", g_variant_new_uint32 ((guint) door));
   g_assert_nonnull (pl_teaching_panel_get_trace (teaching ()));
-  activate ("win.undo", NULL);
-  activate ("win.trace-release", NULL);
+  pl_ui_activate ("win.undo", NULL);
+  pl_ui_activate ("win.trace-release", NULL);
   g_assert_null (pl_teaching_panel_get_trace (teaching ()));
   next_plan_draw ();
   f = pl_plan_view_get_last_frame (plan (), NULL);
   g_assert_cmpint (f->highlight_step, ==, -1);
-  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "trace-next"));
+  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (pl_ui_window ()), "trace-next"));
 }
 
 static gboolean
@@ -610,39 +465,40 @@ count_lines (const char *text)
 static void
 test_stats (void)
 {
-  next_gl_frame ();
+  pl_ui_next_gl_frame ();
   const PlStatsRecord *r = pl_stats_log_last (pl_stats_panel_get_history (stats ()));
   g_assert_nonnull (r);
-  const PlGlFrame *frame = pl_gl_view_get_last_frame (gl ());
+  const PlGlFrame *frame = pl_gl_view_get_last_frame (pl_ui_gl_view ());
   g_assert_cmpint (r->method, ==, frame->method);
   g_assert_cmpint (r->dv_method, ==, PL_CULL_DV_OBJECT);
   g_assert_cmpuint (r->dv.objects_accepted, ==, frame->cull.objects_accepted);
   g_assert_cmpuint (r->dv.cells_visited, ==, frame->cull.cells_visited);
   /* The PVS column is PVS + VFC on the same view. */
   PlView v;
-  pl_gl_view_get_view (gl (), &v);
+  pl_gl_view_get_view (pl_ui_gl_view (), &v);
   PlVisibleSet set;
-  pl_visible_set_init (&set, scene ());
-  pl_culler_run (pl_document_get_culler (doc ()), PL_CULL_PVS_VFC, &v, &set, NULL);
+  pl_visible_set_init (&set, pl_ui_scene ());
+  pl_culler_run (pl_document_get_culler (pl_ui_document ()), PL_CULL_PVS_VFC, &v, &set, NULL);
   g_assert_cmpuint (r->pvs.objects_accepted, ==, set.stats.objects_accepted);
   g_assert_cmpuint (r->pvs.triangles_drawn, ==, set.stats.triangles_drawn);
   pl_visible_set_clear (&set);
-  g_assert_cmpint (r->pvs_state, ==, pl_document_pvs_is_stale (doc ()) ? PL_STATS_PVS_STALE : PL_STATS_PVS_CURRENT);
-  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "export-stats"));
+  g_assert_cmpint (r->pvs_state, ==,
+                   pl_document_pvs_is_stale (pl_ui_document ()) ? PL_STATS_PVS_STALE : PL_STATS_PVS_CURRENT);
+  g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (pl_ui_window ()), "export-stats"));
 
-  activate ("win.play", NULL);   /* toggles: play */
-  g_assert_true (pl_gl_view_get_playing (gl ()));
-  iterate_until (recorded, GUINT_TO_POINTER (20), 60, "20 tour frames");
-  activate ("win.play", NULL);   /* pause */
-  g_assert_false (pl_gl_view_get_playing (gl ()));
+  pl_ui_activate ("win.play", NULL);   /* toggles: play */
+  g_assert_true (pl_gl_view_get_playing (pl_ui_gl_view ()));
+  pl_ui_iterate_until (recorded, GUINT_TO_POINTER (20), 60, "20 tour frames");
+  pl_ui_activate ("win.play", NULL);   /* pause */
+  g_assert_false (pl_gl_view_get_playing (pl_ui_gl_view ()));
   const PlStatsLog *rec = pl_stats_panel_get_recording (stats ());
   guint n = pl_stats_log_length (rec);
   g_assert_cmpint (pl_stats_log_get (rec, 0)->tour_frame, >=, 0);
   g_assert_cmpint (pl_stats_log_last (rec)->tour_frame, >=, pl_stats_log_get (rec, 0)->tour_frame);
-  settle (0.3);
-  g_assert_true (g_action_group_get_action_enabled (G_ACTION_GROUP (window), "export-stats"));
+  pl_ui_settle (0.3);
+  g_assert_true (g_action_group_get_action_enabled (G_ACTION_GROUP (pl_ui_window ()), "export-stats"));
 
-  g_autofree char *path = g_build_filename (tmp_dir, "tour-stats.csv", NULL);
+  g_autofree char *path = g_build_filename (pl_ui_tmp_dir (), "tour-stats.csv", NULL);
   g_autoptr (GFile) file = g_file_new_for_path (path);
   g_autoptr (GError) error = NULL;
   g_assert_true (pl_stats_panel_export (stats (), file, &error));
@@ -651,7 +507,7 @@ test_stats (void)
   g_assert_true (g_file_get_contents (path, &csv, NULL, NULL));
   g_assert_true (g_str_has_prefix (csv, pl_stats_log_csv_header ()));
   g_assert_cmpuint (count_lines (csv), ==, n + 1);
-  pl_gl_view_reset_camera (gl ());
+  pl_gl_view_reset_camera (pl_ui_gl_view ());
 }
 
 /* The plan as a test artifact beside the window's screenshot. */
@@ -659,58 +515,16 @@ static void
 test_screenshot (void)
 {
   next_plan_draw ();
-  g_autoptr (GdkTexture) tex = snapshot_widget (GTK_WIDGET (plan ()));
-  g_autofree char *path = g_build_filename (g_getenv ("G_TEST_BUILDDIR") ? g_getenv ("G_TEST_BUILDDIR") : ".",
-                                            "portolan-plan.png", NULL);
-  g_assert_true (gdk_texture_save_to_png (tex, path));
+  g_autofree char *path = pl_ui_save_screenshot (GTK_WIDGET (plan ()), "portolan-plan.png");
   g_test_message ("plan screenshot: %s", path);
-}
-
-static void
-remove_tree (const char *path)
-{
-  GDir *dir = g_dir_open (path, 0, NULL);
-  if (dir != NULL)
-    {
-      const char *name;
-      while ((name = g_dir_read_name (dir)) != NULL)
-        {
-          g_autofree char *child = g_build_filename (path, name, NULL);
-          remove_tree (child);
-        }
-      g_dir_close (dir);
-    }
-  g_remove (path);
 }
 
 int
 main (int argc, char **argv)
 {
-  setlocale (LC_ALL, "C");
-  gtk_disable_setlocale ();
-  tmp_dir = g_dir_make_tmp ("portolan-test-ui-plan-XXXXXX", NULL);
-  g_assert_nonnull (tmp_dir);
-  const char *vars[] = { "XDG_STATE_HOME", "XDG_DATA_HOME", "XDG_CONFIG_HOME", "XDG_CACHE_HOME" };
-  for (guint i = 0; i < G_N_ELEMENTS (vars); i++)
-    {
-      g_autofree char *dir = g_build_filename (tmp_dir, vars[i], NULL);
-      g_mkdir_with_parents (dir, 0700);
-      g_setenv (vars[i], dir, TRUE);
-    }
-  g_test_init (&argc, &argv, NULL);
-  if (!gtk_init_check ())
-    {
-      g_printerr ("test-ui-plan: no display, skipping\n");
-      remove_tree (tmp_dir);
-      return 77;
-    }
-
-  app = pl_application_new ();
-  g_application_set_flags (G_APPLICATION (app), G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
-  g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
-  g_application_activate (G_APPLICATION (app));
-  window = PL_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (app)));
-  g_assert_true (PL_IS_WINDOW (window));
+  if (!pl_ui_harness_init (&argc, &argv, "test-ui-plan"))
+    return PL_UI_HARNESS_SKIP;
+  pl_ui_harness_start ();
 
   g_test_add_func ("/ui-plan/startup", test_startup);
   g_test_add_func ("/ui-plan/pixels", test_pixels);
@@ -726,11 +540,5 @@ main (int argc, char **argv)
   g_test_add_func ("/ui-plan/teaching", test_teaching);
   g_test_add_func ("/ui-plan/stats", test_stats);
   g_test_add_func ("/ui-plan/screenshot", test_screenshot);
-  int status = g_test_run ();
-
-  gtk_window_destroy (GTK_WINDOW (window));
-  g_object_unref (app);
-  remove_tree (tmp_dir);
-  g_free (tmp_dir);
-  return status;
+  return pl_ui_harness_finish (g_test_run ());
 }

@@ -7,90 +7,18 @@
 #define G_LOG_DOMAIN "test-ui-shell"
 #include "config.h"
 
-#include <locale.h>
 #include <string.h>
-#include <glib/gstdio.h>
 #include <gtk/gtk.h>
 #include <cjson/cJSON.h>
 
-#include "pl-application.h"
-#include "pl-window.h"
-#include "pl-gl-view.h"
-
-static PlApplication *app;
-static PlWindow *window;
-static char *tmp_dir;
-static guint gtk_warnings;   /* warnings and criticals logged by GTK */
-
-static GLogWriterOutput
-count_gtk_warnings (GLogLevelFlags level, const GLogField *fields, gsize n_fields, gpointer data)
-{
-  for (gsize i = 0; i < n_fields; i++)
-    if (g_strcmp0 (fields[i].key, "GLIB_DOMAIN") == 0 && fields[i].length < 0 &&
-        g_str_has_prefix (fields[i].value, "Gtk") &&
-        (level & (G_LOG_LEVEL_WARNING | G_LOG_LEVEL_CRITICAL)))
-      gtk_warnings++;
-  return g_log_writer_default (level, fields, n_fields, data);
-}
-
-static void
-iterate_until (gboolean (*cond) (gpointer), gpointer data, double seconds, const char *what)
-{
-  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
-  while (!cond (data))
-    {
-      if (g_get_monotonic_time () > end)
-        g_error ("timed out waiting for %s", what);
-      g_main_context_iteration (NULL, FALSE);
-      g_usleep (1000);
-    }
-}
-
-static void
-settle (double seconds)
-{
-  gint64 end = g_get_monotonic_time () + (gint64) (seconds * G_USEC_PER_SEC);
-  while (g_get_monotonic_time () < end)
-    {
-      g_main_context_iteration (NULL, FALSE);
-      g_usleep (1000);
-    }
-}
-
-static void
-activate (const char *action, GVariant *param)
-{
-  g_assert_true (gtk_widget_activate_action_variant (GTK_WIDGET (window), action, param));
-}
-
-/* The first widget of `type` under `w`, depth first. */
-static GtkWidget *
-find_widget (GtkWidget *w, GType type)
-{
-  if (G_TYPE_CHECK_INSTANCE_TYPE (w, type))
-    return w;
-  for (GtkWidget *c = gtk_widget_get_first_child (w); c != NULL; c = gtk_widget_get_next_sibling (c))
-    {
-      GtkWidget *found = find_widget (c, type);
-      if (found)
-        return found;
-    }
-  return NULL;
-}
+#include "ui-harness.h"
 
 static GtkStack *
 side_stack (void)
 {
-  GtkWidget *switcher = find_widget (GTK_WIDGET (window), GTK_TYPE_STACK_SWITCHER);
+  GtkWidget *switcher = pl_ui_find_widget (GTK_WIDGET (pl_ui_window ()), GTK_TYPE_STACK_SWITCHER);
   g_assert_nonnull (switcher);
   return gtk_stack_switcher_get_stack (GTK_STACK_SWITCHER (switcher));
-}
-
-static gboolean
-window_ready (gpointer data)
-{
-  return pl_document_get_scene (pl_window_get_document (window)) != NULL &&
-         pl_gl_view_get_frame_count (pl_window_get_gl_view (window)) > 0;
 }
 
 /* The window has taken the default size asked for (its widget is the
@@ -99,7 +27,7 @@ static gboolean
 window_is (gpointer data)
 {
   const int *want = data;
-  int w = gtk_widget_get_width (GTK_WIDGET (window)), h = gtk_widget_get_height (GTK_WIDGET (window));
+  int w = gtk_widget_get_width (GTK_WIDGET (pl_ui_window ())), h = gtk_widget_get_height (GTK_WIDGET (pl_ui_window ()));
   g_debug ("window %d×%d, want %d×%d", w, h, want[0], want[1]);
   return w > 0 && w - want[0] == h - want[1] && ABS (w - want[0]) <= 16;
 }
@@ -125,12 +53,12 @@ stats_filled (gpointer data)
 static void
 test_side_panel (void)
 {
-  iterate_until (window_ready, NULL, 60, "the department to load and render");
+  pl_ui_wait_for_startup ();
   GtkStack *stack = side_stack ();
   /* The statistics show numbers once the first frame is drawn. */
-  GtkWidget *grid = find_widget (GTK_WIDGET (pl_window_get_slot (window, "stats_slot")), GTK_TYPE_GRID);
+  GtkWidget *grid = pl_ui_find_widget (GTK_WIDGET (pl_window_get_slot (pl_ui_window (), "stats_slot")), GTK_TYPE_GRID);
   g_assert_nonnull (grid);
-  iterate_until (stats_filled, grid, 10, "the statistics of the first frame");
+  pl_ui_iterate_until (stats_filled, grid, 10, "the statistics of the first frame");
   const struct { const char *page, *slot; } pages[] = {
     { "statistics", "stats_slot" }, { "teaching", "teaching_slot" }, { "editing", NULL },
   };
@@ -140,19 +68,20 @@ test_side_panel (void)
       g_assert_nonnull (page);
       g_assert_true (GTK_IS_SCROLLED_WINDOW (page));
       if (pages[i].slot)
-        g_assert_true (gtk_widget_is_ancestor (GTK_WIDGET (pl_window_get_slot (window, pages[i].slot)), page));
-      activate ("win.show-page", g_variant_new_string (pages[i].page));
+        g_assert_true (gtk_widget_is_ancestor (GTK_WIDGET (pl_window_get_slot (pl_ui_window (), pages[i].slot)), page));
+      pl_ui_activate ("win.show-page", g_variant_new_string (pages[i].page));
       g_assert_cmpstr (gtk_stack_get_visible_child_name (stack), ==, pages[i].page);
     }
   /* The furniture catalog is on the editing page. */
-  GtkWidget *catalog = find_widget (gtk_stack_get_child_by_name (stack, "editing"), g_type_from_name ("PlCatalogPanel"));
+  GtkWidget *catalog = pl_ui_find_widget (gtk_stack_get_child_by_name (stack, "editing"),
+                                          g_type_from_name ("PlCatalogPanel"));
   g_assert_nonnull (catalog);
 
   /* A short, narrow window: the panel fits in it, its pages scroll. */
   int small[2] = { 1000, 560 };
-  gtk_window_set_default_size (GTK_WINDOW (window), small[0], small[1]);
-  iterate_until (window_is, small, 10, "the window to shrink");
-  settle (0.1);
+  gtk_window_set_default_size (GTK_WINDOW (pl_ui_window ()), small[0], small[1]);
+  pl_ui_iterate_until (window_is, small, 10, "the window to shrink");
+  pl_ui_settle (0.1);
   GtkWidget *panel = gtk_widget_get_parent (GTK_WIDGET (stack));
   int min_height;
   gtk_widget_measure (panel, GTK_ORIENTATION_VERTICAL, -1, &min_height, NULL, NULL, NULL);
@@ -163,19 +92,19 @@ test_side_panel (void)
   g_assert_cmpfloat (gtk_adjustment_get_upper (adj), >, gtk_adjustment_get_page_size (adj));
 
   /* Ctrl+T's action from the statistics page shows the teaching page. */
-  activate ("win.show-page", g_variant_new_string ("statistics"));
-  activate ("win.trace-capture", NULL);
+  pl_ui_activate ("win.show-page", g_variant_new_string ("statistics"));
+  pl_ui_activate ("win.trace-capture", NULL);
   g_assert_cmpstr (gtk_stack_get_visible_child_name (stack), ==, "teaching");
-  activate ("win.trace-release", NULL);
+  pl_ui_activate ("win.trace-release", NULL);
   /* F9 hides the panel; asking for a page shows it again. */
-  activate ("win.side-panel", NULL);
+  pl_ui_activate ("win.side-panel", NULL);
   g_assert_false (gtk_widget_get_visible (panel));
-  activate ("win.show-page", g_variant_new_string ("statistics"));
+  pl_ui_activate ("win.show-page", g_variant_new_string ("statistics"));
   g_assert_true (gtk_widget_get_visible (panel));
 
   int big[2] = { 1270, 890 };
-  gtk_window_set_default_size (GTK_WINDOW (window), big[0], big[1]);
-  iterate_until (window_is, big, 10, "the window to grow");
+  gtk_window_set_default_size (GTK_WINDOW (pl_ui_window ()), big[0], big[1]);
+  pl_ui_iterate_until (window_is, big, 10, "the window to grow");
 }
 
 /* The plan pane is about 700 px wide by default, and its width is kept. */
@@ -189,7 +118,8 @@ test_plan_width (void)
   g_autoptr (GVariant) def = g_settings_schema_key_get_default_value (key);
   g_assert_cmpint (g_variant_get_int32 (def), ==, 700);
 
-  GtkPaned *paned = GTK_PANED (gtk_widget_get_parent (GTK_WIDGET (pl_window_get_slot (window, "plan_view_slot"))));
+  GtkWidget *slot = GTK_WIDGET (pl_window_get_slot (pl_ui_window (), "plan_view_slot"));
+  GtkPaned *paned = GTK_PANED (gtk_widget_get_parent (slot));
   g_assert_true (GTK_IS_PANED (paned));
   gtk_paned_set_position (paned, 650);
   g_assert_cmpint (g_settings_get_int (settings, "plan-position"), ==, 650);
@@ -208,7 +138,7 @@ static gboolean
 window_has_trigger (guint keyval, GdkModifierType mods)
 {
   g_autoptr (GtkShortcutTrigger) want = gtk_keyval_trigger_new (keyval, mods);
-  g_autoptr (GListModel) controllers = gtk_widget_observe_controllers (GTK_WIDGET (window));
+  g_autoptr (GListModel) controllers = gtk_widget_observe_controllers (GTK_WIDGET (pl_ui_window ()));
   for (guint i = 0; i < g_list_model_get_n_items (controllers); i++)
     {
       g_autoptr (GObject) c = g_list_model_get_item (controllers, i);
@@ -228,7 +158,7 @@ window_has_trigger (guint keyval, GdkModifierType mods)
 static gboolean
 accel_exists (const char *accel)
 {
-  g_auto (GStrv) actions = gtk_application_get_actions_for_accel (GTK_APPLICATION (app), accel);
+  g_auto (GStrv) actions = gtk_application_get_actions_for_accel (GTK_APPLICATION (pl_ui_app ()), accel);
   if (actions != NULL && actions[0] != NULL)
     return TRUE;
   guint keyval;
@@ -248,8 +178,8 @@ accel_exists (const char *accel)
 static void
 test_shortcuts_window (void)
 {
-  guint warnings = gtk_warnings;
-  g_action_group_activate_action (G_ACTION_GROUP (app), "shortcuts", NULL);
+  guint warnings = pl_ui_gtk_warnings ();
+  g_action_group_activate_action (G_ACTION_GROUP (pl_ui_app ()), "shortcuts", NULL);
   GtkWindow *shortcuts = NULL;
   GList *windows = gtk_window_list_toplevels ();
   for (GList *l = windows; l; l = l->next)
@@ -258,8 +188,8 @@ test_shortcuts_window (void)
   g_list_free (windows);
   g_assert_nonnull (shortcuts);
   gtk_test_widget_wait_for_draw (GTK_WIDGET (shortcuts));
-  settle (0.2);
-  g_assert_cmpuint (gtk_warnings, ==, warnings);
+  pl_ui_settle (0.2);
+  g_assert_cmpuint (pl_ui_gtk_warnings (), ==, warnings);
 
   guint n = 0, gestures = 0;
   GList *todo = g_list_prepend (NULL, shortcuts);
@@ -342,7 +272,7 @@ test_benchmark_mode (void)
       g_test_skip ("the portolan executable is not built");
       return;
     }
-  g_autofree char *report = g_build_filename (tmp_dir, "bench.json", NULL);
+  g_autofree char *report = g_build_filename (pl_ui_tmp_dir (), "bench.json", NULL);
   g_autofree char *opt = g_strdup_printf ("--benchmark-tour=%s", report);
   g_autoptr (GError) error = NULL;
   g_autoptr (GSubprocess) proc = g_subprocess_new (G_SUBPROCESS_FLAGS_STDOUT_PIPE, &error, exe, opt,
@@ -351,7 +281,7 @@ test_benchmark_mode (void)
   g_assert_no_error (error);
   gboolean exited = FALSE;
   g_subprocess_wait_async (proc, NULL, on_exited, &exited);
-  iterate_until (flag_set, &exited, 120, "the benchmark to finish");
+  pl_ui_iterate_until (flag_set, &exited, 120, "the benchmark to finish");
   g_assert_true (g_subprocess_get_if_exited (proc));
   /* Its text report, for the test log. */
   char out[4096];
@@ -395,62 +325,16 @@ test_benchmark_mode (void)
   cJSON_Delete (o);
 }
 
-static void
-remove_tree (const char *path)
-{
-  GDir *dir = g_dir_open (path, 0, NULL);
-  if (dir != NULL)
-    {
-      const char *name;
-      while ((name = g_dir_read_name (dir)) != NULL)
-        {
-          g_autofree char *child = g_build_filename (path, name, NULL);
-          remove_tree (child);
-        }
-      g_dir_close (dir);
-    }
-  g_remove (path);
-}
-
 int
 main (int argc, char **argv)
 {
-  setlocale (LC_ALL, "C");
-  gtk_disable_setlocale ();
-  g_log_set_writer_func (count_gtk_warnings, NULL, NULL);
-  tmp_dir = g_dir_make_tmp ("portolan-test-ui-shell-XXXXXX", NULL);
-  g_assert_nonnull (tmp_dir);
-  const char *vars[] = { "XDG_STATE_HOME", "XDG_DATA_HOME", "XDG_CONFIG_HOME", "XDG_CACHE_HOME" };
-  for (guint i = 0; i < G_N_ELEMENTS (vars); i++)
-    {
-      g_autofree char *dir = g_build_filename (tmp_dir, vars[i], NULL);
-      g_mkdir_with_parents (dir, 0700);
-      g_setenv (vars[i], dir, TRUE);
-    }
-  g_test_init (&argc, &argv, NULL);
-  if (!gtk_init_check ())
-    {
-      g_printerr ("test-ui-shell: no display, skipping\n");
-      remove_tree (tmp_dir);
-      return 77;
-    }
-
-  app = pl_application_new ();
-  g_application_set_flags (G_APPLICATION (app), G_APPLICATION_HANDLES_OPEN | G_APPLICATION_NON_UNIQUE);
-  g_assert_true (g_application_register (G_APPLICATION (app), NULL, NULL));
-  g_application_activate (G_APPLICATION (app));
-  window = PL_WINDOW (gtk_application_get_active_window (GTK_APPLICATION (app)));
-  g_assert_true (PL_IS_WINDOW (window));
+  if (!pl_ui_harness_init (&argc, &argv, "test-ui-shell"))
+    return PL_UI_HARNESS_SKIP;
+  pl_ui_harness_start ();
 
   g_test_add_func ("/ui-shell/side-panel", test_side_panel);
   g_test_add_func ("/ui-shell/plan-width", test_plan_width);
   g_test_add_func ("/ui-shell/shortcuts-window", test_shortcuts_window);
   g_test_add_func ("/ui-shell/benchmark-mode", test_benchmark_mode);
-  int status = g_test_run ();
-
-  gtk_window_destroy (GTK_WINDOW (window));
-  g_object_unref (app);
-  remove_tree (tmp_dir);
-  g_free (tmp_dir);
-  return status;
+  return pl_ui_harness_finish (g_test_run ());
 }
