@@ -5,8 +5,6 @@
     <file>shaders/scene-hw.vert.glsl</file>
     <file>shaders/scene-sw.vert.glsl</file>
     <file>shaders/scene.frag.glsl</file>
-    <file>shaders/shadow.vert.glsl</file>
-    <file>shaders/shadow.frag.glsl</file>
     <file>shaders/reflect.vert.glsl</file>
     <file>shaders/reflect.frag.glsl</file>
     <file>shaders/id.vert.glsl</file>

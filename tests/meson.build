@@ -50,7 +50,7 @@ if is_variable('portolan_draw_dep')
   endforeach
 endif
 # render tests
-render_tests = ['render', 'id-pass', 'pixel-tour']
+render_tests = ['render', 'id-pass', 'pixel-tour', 'illumination']
 if is_variable('portolan_render_dep')
   foreach t : render_tests
     exe = executable('test-' + t, 'test-' + t + '.c',

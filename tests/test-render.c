@@ -315,7 +315,7 @@ test_sw_matches_hw (void)
 }
 
 /* A scene without lights creates no illumination texture and draws no
- * extra pass; with lights, decals and a floor reflection are drawn and
+ * extra pass; with lights, the shadow atlas and a floor reflection are drawn and
  * change the image, and each can be turned off. */
 static void
 test_illumination_textures (void)

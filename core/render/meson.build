@@ -13,6 +13,8 @@ render_sources = files(
   'pl-egl.c',
   'pl-gl-program.c',
   'pl-illumination.c',
+  'pl-lightmap.c',
+  'pl-lightmap-texels.c',
   'pl-reflection.c',
   'pl-lighting-sw.c',
   'pl-renderer.c',

@@ -114,10 +114,22 @@ pl_gl_program_from_source (const char *vertex_name, const char *vertex_src,
   return prog;
 }
 
+/* `src` with `defines` inserted after its first line (the #version line,
+ * which GLSL wants first). A NULL `defines` copies the source. */
+static char *
+with_defines (const char *src, const char *defines)
+{
+  if (defines == NULL)
+    return g_strdup (src);
+  const char *nl = strchr (src, '\n');
+  gsize head = nl != NULL ? (gsize) (nl - src) + 1 : strlen (src);
+  return g_strdup_printf ("%.*s%s\n%s", (int) head, src, defines, src + head);
+}
+
 /* The same from two shaders of the GResource. The sources are NUL-terminated
  * there (glib-compile-resources adds the terminator). */
 GLuint
-pl_gl_program_new (const char *vertex, const char *fragment, GError **error)
+pl_gl_program_new_with_defines (const char *vertex, const char *fragment, const char *defines, GError **error)
 {
   g_autoptr (GBytes) vs = load_source (vertex, error);
   if (vs == NULL)
@@ -125,15 +137,23 @@ pl_gl_program_new (const char *vertex, const char *fragment, GError **error)
   g_autoptr (GBytes) fs = load_source (fragment, error);
   if (fs == NULL)
     return 0;
-  return pl_gl_program_from_source (vertex, g_bytes_get_data (vs, NULL),
-                                    fragment, g_bytes_get_data (fs, NULL), error);
+  g_autofree char *vsrc = with_defines (g_bytes_get_data (vs, NULL), defines);
+  g_autofree char *fsrc = with_defines (g_bytes_get_data (fs, NULL), defines);
+  return pl_gl_program_from_source (vertex, vsrc, fragment, fsrc, error);
+}
+
+GLuint
+pl_gl_program_new (const char *vertex, const char *fragment, GError **error)
+{
+  return pl_gl_program_new_with_defines (vertex, fragment, NULL, error);
 }
 
 gboolean
-pl_scene_program_init (PlSceneProgram *p, const char *vertex, GError **error)
+pl_scene_program_init (PlSceneProgram *p, const char *vertex, gboolean lightmap, GError **error)
 {
   memset (p, 0, sizeof *p);
-  p->program = pl_gl_program_new (vertex, "scene.frag.glsl", error);
+  p->program = pl_gl_program_new_with_defines (vertex, "scene.frag.glsl",
+                                               lightmap ? "#define PL_LIGHTMAP 1" : NULL, error);
   if (p->program == 0)
     return FALSE;
   p->u_view_proj = glGetUniformLocation (p->program, "u_view_proj");
@@ -146,6 +166,14 @@ pl_scene_program_init (PlSceneProgram *p, const char *vertex, GError **error)
   p->u_light_pos = glGetUniformLocation (p->program, "u_light_pos");
   p->u_light_color = glGetUniformLocation (p->program, "u_light_color");
   p->u_light_z = glGetUniformLocation (p->program, "u_light_z");
+  p->u_lightmap = glGetUniformLocation (p->program, "u_lightmap");
+  if (p->u_lightmap >= 0)
+    {
+      /* The atlas always sits on texture unit 0. */
+      glUseProgram (p->program);
+      glUniform1i (p->u_lightmap, 0);
+      glUseProgram (0);
+    }
   return TRUE;
 }
 
@@ -218,7 +246,7 @@ pl_projection_matrix (const PlView *view, float out[16])
 }
 
 /* The product is formed in double and rounded once, so every pass that uses
- * it (scene, decals, ID) transforms vertices identically. */
+ * it (scene, reflection, ID) transforms vertices identically. */
 void
 pl_view_proj_matrix (const PlView *view, float out[16])
 {

@@ -27,6 +27,8 @@ struct _PlSwLighting {
   PlLightList *lists;         /* per owner slot */
   guint8  *colors;            /* RGBA8 per shared vertex */
   guint8  *sep_colors;        /* RGBA8 per triangle corner (separate triangles) */
+  guint8  *lamp_colors;       /* the lamps' share of colors, when asked (shadow atlas) */
+  guint8  *sep_lamp_colors;
   guint32 *stamp;             /* frame in which a vertex was last lit */
   guint32  frame;
 };
@@ -174,6 +176,8 @@ pl_sw_lighting_new (const PlScene *scene, const PlModel *model, double range)
   guint nv = model->mesh.vertices.n, nt = pl_model_n_triangles (model);
   swl->colors = g_malloc0 ((gsize) MAX (nv, 1u) * 4);
   swl->sep_colors = g_malloc0 ((gsize) MAX (nt, 1u) * 12);
+  swl->lamp_colors = g_malloc0 ((gsize) MAX (nv, 1u) * 4);
+  swl->sep_lamp_colors = g_malloc0 ((gsize) MAX (nt, 1u) * 12);
   swl->stamp = g_new0 (guint32, MAX (nv, 1u));
   pl_sw_lighting_update_lights (swl, range);
   return swl;
@@ -190,6 +194,8 @@ pl_sw_lighting_free (PlSwLighting *swl)
   PL_ARRAY_CLEAR (swl->lights);
   g_free (swl->colors);
   g_free (swl->sep_colors);
+  g_free (swl->lamp_colors);
+  g_free (swl->sep_lamp_colors);
   g_free (swl->stamp);
   g_free (swl);
 }
@@ -229,18 +235,26 @@ pl_sw_lighting_colors (PlSwLighting *swl, gboolean separate)
   return separate ? swl->sep_colors : swl->colors;
 }
 
+const guint8 *
+pl_sw_lighting_lamp_colors (PlSwLighting *swl, gboolean separate)
+{
+  return separate ? swl->sep_lamp_colors : swl->lamp_colors;
+}
+
 /* The diffuse model of pl-render-private.h for one vertex, in float like the
- * shader, written as RGBA8 with rounding to nearest. */
+ * shader, written as RGBA8 with rounding to nearest; `lamp_out` (may be
+ * NULL) gets the lights' share of the clamped colour, as the shader's
+ * v_lamp: min (albedo · Σ lights, colour - min (albedo · unlit, colour)). */
 static inline void
 light_vertex (const PlSwLighting *swl, const PlLightList *list, const PlVertex *v,
-              const float eye[3], float ambient, float headlight, guint8 out[4])
+              const float eye[3], float ambient, float headlight, guint8 out[4], guint8 *lamp_out)
 {
   const float *p = v->position, *n = v->normal;
   float te[3] = { eye[0] - p[0], eye[1] - p[1], eye[2] - p[2] };
   float de = sqrtf (te[0] * te[0] + te[1] * te[1] + te[2] * te[2]);
   float ndv = de > 0 ? (n[0] * te[0] + n[1] * te[1] + n[2] * te[2]) / de : 0;
   float base = ambient + headlight * MAX (ndv, 0.0f);
-  float L[3] = { base, base, base };
+  float L[3] = { 0, 0, 0 };
   float range = (float) swl->range;
   for (guint k = 0; k < list->n; k++)
     {
@@ -261,15 +275,20 @@ light_vertex (const PlSwLighting *swl, const PlLightList *list, const PlVertex *
     }
   for (int c = 0; c < 3; c++)
     {
-      float x = v->color[c] / 255.0f * L[c];
-      out[c] = (guint8) (CLAMP (x, 0.0f, 1.0f) * 255.0f + 0.5f);
+      float albedo = v->color[c] / 255.0f, unlit = albedo * base;
+      float x = CLAMP (unlit + albedo * L[c], 0.0f, 1.0f);
+      out[c] = (guint8) (x * 255.0f + 0.5f);
+      if (lamp_out != NULL)
+        lamp_out[c] = (guint8) (MIN (albedo * L[c], x - MIN (unlit, x)) * 255.0f + 0.5f);
     }
   out[3] = 255;
+  if (lamp_out != NULL)
+    lamp_out[3] = 255;
 }
 
 guint
 pl_sw_lighting_compute (PlSwLighting *swl, const PlRenderOptions *opt, const PlView *view,
-                        const PlRunList *runs, gboolean separate, guint *lo, guint *hi)
+                        const PlRunList *runs, gboolean separate, gboolean lamps, guint *lo, guint *hi)
 {
   const PlModel *m = swl->model;
   const PlVertex *verts = m->mesh.vertices.v;
@@ -296,15 +315,17 @@ pl_sw_lighting_compute (PlSwLighting *swl, const PlRenderOptions *opt, const PlV
               if (separate)
                 {
                   /* Nothing is shared: every corner is lit on its own. */
-                  light_vertex (swl, list, &verts[vi], eye, opt->ambient, headlight,
-                                &swl->sep_colors[(3 * (gsize) t + k) * 4]);
+                  gsize corner = (3 * (gsize) t + k) * 4;
+                  light_vertex (swl, list, &verts[vi], eye, opt->ambient, headlight, &swl->sep_colors[corner],
+                                lamps ? &swl->sep_lamp_colors[corner] : NULL);
                   n_lit++;
                   continue;
                 }
               if (swl->stamp[vi] == swl->frame)
                 continue;
               swl->stamp[vi] = swl->frame;
-              light_vertex (swl, list, &verts[vi], eye, opt->ambient, headlight, &swl->colors[(gsize) vi * 4]);
+              light_vertex (swl, list, &verts[vi], eye, opt->ambient, headlight, &swl->colors[(gsize) vi * 4],
+                            lamps ? &swl->lamp_colors[(gsize) vi * 4] : NULL);
               n_lit++;
               vlo = MIN (vlo, vi);
               vhi = MAX (vhi, vi + 1);

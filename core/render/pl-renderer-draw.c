@@ -50,8 +50,8 @@ mark_owners (PlBitset *mark, const PlBitset *which, const PlRange *ranges, guint
       }
 }
 
-static void
-runs_push (PlRunList *runs, guint first, guint count)
+void
+pl_run_list_push (PlRunList *runs, guint first, guint count)
 {
   if (count == 0)
     return;
@@ -75,7 +75,7 @@ pl_renderer_collect_runs (PlRenderer *r, const PlVisibleSet *set, PlRunList *out
   out->n = 0;
   if (set == NULL)
     {
-      runs_push (out, 0, r->n_triangles);
+      pl_run_list_push (out, 0, r->n_triangles);
       return;
     }
   PlBitset *mark = &r->tri_mark;
@@ -109,13 +109,13 @@ pl_renderer_collect_runs (PlRenderer *r, const PlVisibleSet *set, PlRunList *out
             len++;
           else
             {
-              runs_push (out, start, len);
+              pl_run_list_push (out, start, len);
               start = t;
               len = 1;
             }
         }
     }
-  runs_push (out, start, len);
+  pl_run_list_push (out, start, len);
 }
 
 gboolean
@@ -177,7 +177,7 @@ cull_back_faces (PlRenderer *r, const PlView *view, const PlRunList *in, PlRunLi
           const float *p = verts[idx[3 * t]].position, *n = &tn[3 * t];
           double d = n[0] * (ex - p[0]) + n[1] * (ey - p[1]) + n[2] * (ez - p[2]);
           if (d > 0)
-            runs_push (out, t, 1);
+            pl_run_list_push (out, t, 1);
         }
     }
 }
@@ -291,9 +291,9 @@ runs_triangles (const PlRunList *runs)
 }
 
 static void
-setup_hw (PlRenderer *r, const PlView *view, const float vp[16], PlRenderStats *stats)
+setup_hw (PlRenderer *r, const PlView *view, const float vp[16], gboolean lightmap, PlRenderStats *stats)
 {
-  const PlSceneProgram *p = &r->hw;
+  const PlSceneProgram *p = lightmap ? &r->hw_lm : &r->hw;
   PlGpuLight lights[PL_HW_MAX_LIGHTS];
   guint max = PL_HW_MAX_LIGHTS - (r->opt.headlight ? 1 : 0);
   guint n = pl_select_hw_lights (r->scene, view, r->opt.light_range, lights, r->hw_lights, max);
@@ -327,18 +327,24 @@ setup_hw (PlRenderer *r, const PlView *view, const float vp[16], PlRenderStats *
  * the span of vertices touched this frame). */
 static void
 setup_sw (PlRenderer *r, const PlView *view, const float vp[16], const PlRunList *runs,
-          gboolean separate, PlRenderStats *stats)
+          gboolean separate, gboolean lightmap, PlRenderStats *stats)
 {
   if (r->swl == NULL)
     r->swl = pl_sw_lighting_new (r->scene, r->model, r->opt.light_range);
   guint lo = 0, hi = 0;
-  stats->vertices_lit = pl_sw_lighting_compute (r->swl, &r->opt, view, runs, separate, &lo, &hi);
+  stats->vertices_lit = pl_sw_lighting_compute (r->swl, &r->opt, view, runs, separate, lightmap, &lo, &hi);
   stats->lights = pl_sw_lighting_n_lights (r->swl) + (r->opt.headlight ? 1 : 0);
   if (hi > lo)
     {
       glBindBuffer (GL_ARRAY_BUFFER, separate ? r->vbo_sep_lit : r->vbo_lit);
       glBufferSubData (GL_ARRAY_BUFFER, (GLintptr) lo * 4, (GLsizeiptr) (hi - lo) * 4,
                        pl_sw_lighting_colors (r->swl, separate) + (gsize) lo * 4);
+      if (lightmap)
+        {
+          glBindBuffer (GL_ARRAY_BUFFER, separate ? r->vbo_sep_lamp : r->vbo_lamp);
+          glBufferSubData (GL_ARRAY_BUFFER, (GLintptr) lo * 4, (GLsizeiptr) (hi - lo) * 4,
+                           pl_sw_lighting_lamp_colors (r->swl, separate) + (gsize) lo * 4);
+        }
       glBindBuffer (GL_ARRAY_BUFFER, 0);
     }
   glUseProgram (r->sw.program);
@@ -384,24 +390,49 @@ pl_renderer_draw (PlRenderer *r, const PlView *view, const PlVisibleSet *set,
   else
     glDisable (GL_CULL_FACE);
 
+  /* The wall shadow maps live in the scene pass. The triangles a shade
+   * reaches are drawn with the atlas variant of the program (the atlas on
+   * unit 0, one fetch per pixel), the rest with the plain one, so pixels no
+   * shade touches pay nothing: on llvmpipe the bilinear fetch is most of
+   * the atlas's cost (docs/benchmarks.md). Without an atlas (no lights,
+   * shadow maps off, no wall shaded) only the plain program runs: no
+   * texture, no fetch, one draw. */
+  GLuint atlas = 0;
+  const PlLightmap *lm = r->opt.shadow_maps ? pl_illumination_lightmap (r->illum, &atlas) : NULL;
   t0 = now_ns ();
+  const PlRunList *plain_runs = draw_runs;
+  guint shaded = 0;
+  if (lm != NULL)
+    {
+      shaded = pl_lightmap_split_runs (lm, draw_runs, &r->shaded_runs, &r->plain_runs);
+      plain_runs = &r->plain_runs;
+    }
   if (sw)
-    setup_sw (r, view, vp, draw_runs, separate, st);
+    setup_sw (r, view, vp, draw_runs, separate, lm != NULL, st);
   else
-    setup_hw (r, view, vp, st);
+    setup_hw (r, view, vp, FALSE, st);
   cpu += now_ns () - t0;
-  st->triangles = submit (r, draw_runs, triangles, separate, &st->draw_calls, &cpu);
+  st->triangles = submit (r, plain_runs, triangles - shaded, separate, &st->draw_calls, &cpu);
+  if (shaded > 0)
+    {
+      t0 = now_ns ();
+      if (sw)
+        {
+          glUseProgram (r->sw_lm.program);
+          glUniformMatrix4fv (r->sw_lm.u_view_proj, 1, GL_FALSE, vp);
+        }
+      else
+        setup_hw (r, view, vp, TRUE, st);
+      glActiveTexture (GL_TEXTURE0);
+      glBindTexture (GL_TEXTURE_2D, atlas);
+      cpu += now_ns () - t0;
+      st->triangles += submit (r, &r->shaded_runs, shaded, separate, &st->draw_calls, &cpu);
+      glBindTexture (GL_TEXTURE_2D, 0);
+      st->decal_triangles = shaded;
+    }
 
   if (r->illum != NULL)
-    {
-      if (r->opt.backface_cull)
-        glEnable (GL_CULL_FACE);
-      else
-        glDisable (GL_CULL_FACE);
-      /* hw: subtract only the lamps the shader used; sw lit with all of them. */
-      pl_illumination_draw (r->illum, &r->opt, view, vp, set != NULL ? &r->tri_mark : NULL,
-                            sw ? NULL : r->hw_lights, r->n_hw_lights, st);
-    }
+    pl_illumination_draw (r->illum, &r->opt, view, vp, set != NULL ? &r->tri_mark : NULL, st);
 
   glBindVertexArray (0);
   glUseProgram (0);

@@ -96,6 +96,54 @@ upload_separate_range (PlRenderer *r, guint first, guint count)
                    (GLsizeiptr) count * 3 * sizeof (PlVertex), tmp);
 }
 
+/* Creates, in `vao`, the atlas coordinate buffer (per vertex, filled by
+ * upload_lightmap()) and the sw lamp stream (n vertices, streamed per frame). */
+static void
+create_lightmap_attribs (GLuint vao, GLuint *uv, GLuint *lamp, gsize n)
+{
+  glBindVertexArray (vao);
+  glGenBuffers (1, uv);
+  glBindBuffer (GL_ARRAY_BUFFER, *uv);
+  glEnableVertexAttribArray (PL_ATTR_LIGHTMAP);
+  glVertexAttribPointer (PL_ATTR_LIGHTMAP, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+  glGenBuffers (1, lamp);
+  glBindBuffer (GL_ARRAY_BUFFER, *lamp);
+  glBufferData (GL_ARRAY_BUFFER, (GLsizeiptr) MAX (n, 1u) * 4, NULL, GL_STREAM_DRAW);
+  glEnableVertexAttribArray (PL_ATTR_LAMP);
+  glVertexAttribPointer (PL_ATTR_LAMP, 4, GL_UNSIGNED_BYTE, GL_TRUE, 4, NULL);
+  glBindVertexArray (0);
+}
+
+/* Fills the atlas coordinate buffers (and creates them, with the sw lamp
+ * streams, on first use) from the current atlas: per vertex for the indexed
+ * VAO, per corner for the separate one when it is built. No atlas: the
+ * attributes stay disabled, the plain programs do not read them. */
+static void
+upload_lightmap (PlRenderer *r)
+{
+  const PlLightmap *lm = pl_illumination_lightmap (r->illum, NULL);
+  if (lm == NULL)
+    return;
+  const PlMesh *mesh = &r->model->mesh;
+  if (r->vbo_lightmap == 0)
+    create_lightmap_attribs (r->vao_indexed, &r->vbo_lightmap, &r->vbo_lamp, mesh->vertices.n);
+  glBindBuffer (GL_ARRAY_BUFFER, r->vbo_lightmap);
+  glBufferData (GL_ARRAY_BUFFER, (GLsizeiptr) MAX (mesh->vertices.n, 1u) * 2 * sizeof (float), lm->uv,
+                GL_STATIC_DRAW);
+  if (r->separate_built)
+    {
+      gsize n = (gsize) r->n_triangles * 3;
+      if (r->vbo_sep_lightmap == 0)
+        create_lightmap_attribs (r->vao_separate, &r->vbo_sep_lightmap, &r->vbo_sep_lamp, n);
+      g_autofree float *corner = g_new (float, MAX (n, 1u) * 2);
+      for (gsize i = 0; i < n; i++)
+        memcpy (&corner[2 * i], &lm->uv[2 * (gsize) mesh->indices.v[i]], 2 * sizeof (float));
+      glBindBuffer (GL_ARRAY_BUFFER, r->vbo_sep_lightmap);
+      glBufferData (GL_ARRAY_BUFFER, (GLsizeiptr) MAX (n, 1u) * 2 * sizeof (float), corner, GL_STATIC_DRAW);
+    }
+  glBindBuffer (GL_ARRAY_BUFFER, 0);
+}
+
 /* The separate-triangles copy is only built when that mode is first used:
  * it triples the vertex memory for a comparison the app rarely needs. */
 void
@@ -117,14 +165,16 @@ pl_renderer_ensure_separate (PlRenderer *r)
   glBindVertexArray (0);
   glBindBuffer (GL_ARRAY_BUFFER, 0);
   r->separate_built = TRUE;
+  upload_lightmap (r);
 }
 
 static void
 release_gl (PlRenderer *r)
 {
   GLuint vaos[2] = { r->vao_indexed, r->vao_separate };
-  GLuint bufs[7] = { r->vbo_vertices, r->vbo_lit, r->ebo_static, r->ebo_stream,
-                     r->vbo_sep_vertices, r->vbo_sep_lit, r->ebo_sep_stream };
+  GLuint bufs[11] = { r->vbo_vertices, r->vbo_lit, r->ebo_static, r->ebo_stream,
+                      r->vbo_sep_vertices, r->vbo_sep_lit, r->ebo_sep_stream,
+                      r->vbo_lightmap, r->vbo_sep_lightmap, r->vbo_lamp, r->vbo_sep_lamp };
   for (guint i = 0; i < G_N_ELEMENTS (vaos); i++)
     if (vaos[i] != 0)
       glDeleteVertexArrays (1, &vaos[i]);
@@ -133,6 +183,8 @@ release_gl (PlRenderer *r)
       glDeleteBuffers (1, &bufs[i]);
   pl_scene_program_clear (&r->hw);
   pl_scene_program_clear (&r->sw);
+  pl_scene_program_clear (&r->hw_lm);
+  pl_scene_program_clear (&r->sw_lm);
   g_clear_pointer (&r->illum, pl_illumination_free);
 }
 
@@ -143,7 +195,9 @@ wants_illumination (const PlRenderer *r)
 }
 
 /* Creates or drops the illumination textures to match the options and the
- * scene's lights. A scene with no lights gets no texture and no extra pass. */
+ * scene's lights. A scene with no lights gets no texture, no atlas fetch
+ * and no extra pass. A new atlas gets its per-vertex coordinates uploaded
+ * and, the first time, the shader variants that read it compiled. */
 static gboolean
 sync_illumination (PlRenderer *r, GError **error)
 {
@@ -155,7 +209,20 @@ sync_illumination (PlRenderer *r, GError **error)
   if (r->illum != NULL)
     return TRUE;
   r->illum = pl_illumination_new (r->scene, r->model, &r->opt, error);
-  return r->illum != NULL;
+  if (r->illum == NULL)
+    return FALSE;
+  if (pl_illumination_lightmap (r->illum, NULL) == NULL)
+    return TRUE;
+  if (r->hw_lm.program == 0 &&
+      (!pl_scene_program_init (&r->hw_lm, "scene-hw.vert.glsl", TRUE, error) ||
+       !pl_scene_program_init (&r->sw_lm, "scene-sw.vert.glsl", TRUE, error)))
+    {
+      pl_scene_program_clear (&r->hw_lm);
+      g_clear_pointer (&r->illum, pl_illumination_free);
+      return FALSE;
+    }
+  upload_lightmap (r);
+  return TRUE;
 }
 
 PlRenderer *
@@ -176,8 +243,8 @@ pl_renderer_new (const PlScene *scene, const PlModel *model, const PlRenderOptio
   r->n_triangles = pl_model_n_triangles (model);
   pl_bitset_init (&r->tri_mark, r->n_triangles);
 
-  if (!pl_scene_program_init (&r->hw, "scene-hw.vert.glsl", error) ||
-      !pl_scene_program_init (&r->sw, "scene-sw.vert.glsl", error))
+  if (!pl_scene_program_init (&r->hw, "scene-hw.vert.glsl", FALSE, error) ||
+      !pl_scene_program_init (&r->sw, "scene-sw.vert.glsl", FALSE, error))
     {
       pl_renderer_free (r);
       return NULL;
@@ -203,6 +270,8 @@ pl_renderer_free (PlRenderer *r)
   pl_bitset_clear (&r->tri_mark);
   PL_ARRAY_CLEAR (r->runs);
   PL_ARRAY_CLEAR (r->front_runs);
+  PL_ARRAY_CLEAR (r->shaded_runs);
+  PL_ARRAY_CLEAR (r->plain_runs);
   PL_ARRAY_CLEAR (r->stream);
   PL_ARRAY_CLEAR (r->md_counts);
   PL_ARRAY_CLEAR (r->md_offsets);
@@ -223,7 +292,7 @@ pl_renderer_set_options (PlRenderer *r, const PlRenderOptions *options)
     pl_sw_lighting_update_lights (r->swl, r->opt.light_range);
   if (illum_changed)
     {
-      /* Decals depend on the range and on which effects are on: rebuild. */
+      /* The atlas depends on the range and on which effects are on: rebake. */
       g_clear_pointer (&r->illum, pl_illumination_free);
       g_autoptr (GError) error = NULL;
       if (!sync_illumination (r, &error))

@@ -71,7 +71,8 @@ typedef struct {
   PlSubmitMode   submit;
   gboolean backface_cull;     /* sw: skipped on the CPU from the view dot product; hw: glCullFace */
   gboolean headlight;         /* a light at the eye (counts as one of hw's 8) */
-  gboolean shadow_maps;       /* hyperbolic soft-shadow textures on walls under ceiling lights (§3.1) */
+  gboolean shadow_maps;       /* hyperbolic soft-shadow textures on walls under ceiling lights (§3.1):
+                               * one baked atlas applied by the scene pass (pl-lightmap.c) */
   gboolean floor_reflection;  /* reflection map on a floating quad that moves with the eye (§3.1) */
   float    ambient;           /* ambient term, 0..1 */
   float    headlight_intensity;
@@ -90,7 +91,7 @@ typedef struct {
   guint   draw_calls;
   guint   vertices_lit;   /* sw: vertex colours computed on the CPU this frame */
   guint   lights;         /* lights that contributed (hw: uploaded; sw: considered) */
-  guint   decal_triangles;/* shadow-map triangles drawn */
+  guint   decal_triangles;/* triangles drawn that carry the shadow atlas (shaded wall faces) */
   guint   reflections;    /* floor reflection quads drawn */
   guint64 cpu_ns;         /* CPU preparation of this draw: run building, back-face culling,
                            * software lighting, index streams and their upload; not the
@@ -121,8 +122,10 @@ const PlRenderOptions *pl_renderer_get_options (const PlRenderer *renderer);
  * pl_model_update_object() (pl_model_update_door()) rewrote it. */
 void        pl_renderer_update_object (PlRenderer *renderer, guint object);
 void        pl_renderer_update_door   (PlRenderer *renderer, guint opening);
-/* Re-reads the scene's lights (moved, added, removed): regenerates the
- * wall shadow decals, creates or drops the illumination textures. */
+/* Re-reads the scene's lights (moved, added, removed, dimmed): rebakes the
+ * wall shadow atlas (whole: it is cheap, see docs/benchmarks.md), creates or
+ * drops the illumination textures. Walls change only with a new model, hence
+ * a new renderer, which bakes its own atlas. */
 void        pl_renderer_update_lights (PlRenderer *renderer);
 
 /* Clears and draws one frame of `view` into the currently bound framebuffer
