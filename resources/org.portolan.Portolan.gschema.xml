@@ -24,6 +24,20 @@
       <summary>Lighting path</summary>
       <description>Shader lighting on the graphics card, or software vertex colours computed on the processor.</description>
     </key>
+    <!-- How the windows are drawn: "gl" by GTK's OpenGL renderer; "software"
+         by its cairo renderer, which redraws only what changed; "automatic"
+         cairo when OpenGL is a software rasterizer (Mesa llvmpipe), else
+         OpenGL. Read at start-up; GSK_RENDERER in the environment overrides
+         it; the 3D view renders with OpenGL either way (ui/pl-window-drawing.c).
+         No summary yet: po/de.po has no translation for one. -->
+    <key name="window-drawing" type="s">
+      <choices>
+        <choice value="automatic"/>
+        <choice value="gl"/>
+        <choice value="software"/>
+      </choices>
+      <default>"automatic"</default>
+    </key>
     <key name="illumination-textures" type="b">
       <default>true</default>
       <summary>Illumination textures</summary>
@@ -63,7 +77,7 @@
     </key>
     <key name="window-width" type="i">
       <range min="320" max="16000"/>
-      <default>1400</default>
+      <default>1600</default>
       <summary>Window width</summary>
       <description>Width of the main window, in pixels.</description>
     </key>

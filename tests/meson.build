@@ -108,3 +108,8 @@ if is_variable('portolan_ui_dep')
   test('ui-shell', executable('test-ui-shell', 'test-ui-shell.c', dependencies: [ui_harness_dep]),
        env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
 endif
+# ui performance behaviour: the plan view's cached layers, the plan width, idle, read-back (never timing)
+if is_variable('portolan_ui_dep')
+  test('ui-perf', executable('test-ui-perf', 'test-ui-perf.c', dependencies: [ui_harness_dep]),
+       env: ui_env, protocol: 'exitcode', suite: 'ui', timeout: 600, is_parallel: false)
+endif

@@ -9,16 +9,19 @@ ui_sources = files(
   'pl-document-recovery.c',
   'pl-gl-view.c',
   'pl-gl-view-input.c',
+  'pl-gl-view-readback.c',
   'pl-preferences.c',
   'pl-window.c',
   'pl-window-dialogs.c',
   'pl-window-edit.c',
   'pl-window-files.c',
+  'pl-window-drawing.c',
+  'pl-window-plan-width.c',
 )
 # the benchmark mode (portolan --benchmark-tour)
 ui_sources += files('pl-benchmark.c', 'pl-benchmark-door.c', 'pl-benchmark-report.c')
 # the plan view, statistics and teaching mode (cairo painters from core/draw)
-ui_sources += files('pl-plan-view.c', 'pl-plan-view-controls.c', 'pl-plan-view-input.c', 'pl-stats-panel.c', 'pl-stats-panel-build.c', 'pl-teaching-panel.c', 'pl-teaching-steps.c')
+ui_sources += files('pl-plan-view.c', 'pl-plan-view-cache.c', 'pl-frame-ring.c', 'pl-follow.c', 'pl-plan-view-controls.c', 'pl-plan-view-input.c', 'pl-stats-panel.c', 'pl-stats-panel-build.c', 'pl-teaching-panel.c', 'pl-teaching-steps.c')
 
 ui_deps = [gtk_dep, portolan_render_dep, portolan_dep]
 ui_deps += [portolan_draw_dep]

@@ -239,6 +239,8 @@ pl_application_startup (GApplication *app)
   for (guint i = 0; i < G_N_ELEMENTS (accels); i++)
     gtk_application_set_accels_for_action (GTK_APPLICATION (app), accels[i].action, accels[i].accels);
   gtk_window_set_default_icon_name (APPLICATION_ID);
+  g_autoptr (GSettings) settings = pl_settings_new ();
+  pl_choose_window_drawing (settings);
   /* The application's own style sheet (GtkApplication loads none by itself). */
   GdkDisplay *display = gdk_display_get_default ();
   if (display != NULL)

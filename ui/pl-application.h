@@ -24,6 +24,10 @@ int            pl_application_get_exit_status (PlApplication *app);
 /* The application's settings (org.portolan.Portolan). Running uninstalled,
  * the schema compiled in the build tree is used when none is installed. */
 GSettings     *pl_settings_new    (void);
+/* Chooses how GTK draws the windows (pl-window-drawing.c): with cairo on a
+ * software GL unless `settings`' "window-drawing" or GSK_RENDERER says
+ * otherwise. Call before the first window is realized. */
+void           pl_choose_window_drawing (GSettings *settings);
 
 /* Registers the application's GResource (idempotent). */
 void           pl_ui_register_resources (void);

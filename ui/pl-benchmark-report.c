@@ -92,6 +92,16 @@ figures (PlBenchmark *self, Figures *f)
   f->idle_ok = self->idle_wall_s > 0 && f->idle_percent < IDLE_TARGET_PERCENT && self->idle_frames == 0;
 }
 
+/* "cairo" or "gl": GTK's renderer of the benchmarked window. */
+static const char *
+window_drawing (PlBenchmark *self)
+{
+  if (self->window == NULL)
+    return "";
+  GskRenderer *r = gtk_native_get_renderer (GTK_NATIVE (self->window));
+  return r == NULL ? "" : GSK_IS_CAIRO_RENDERER (r) ? "cairo" : "gl";
+}
+
 static cJSON *
 spread_json (const Spread *s)
 {
@@ -115,6 +125,7 @@ pl_benchmark_report_json (PlBenchmark *self)
     cJSON_AddStringToObject (o, "error", self->error);
   cJSON_AddStringToObject (o, "scene", self->scene_name ? self->scene_name : "");
   cJSON_AddStringToObject (o, "renderer", self->renderer ? self->renderer : "");
+  cJSON_AddStringToObject (o, "window_drawing", window_drawing (self));
   cJSON_AddNumberToObject (o, "model_triangles", self->model_triangles);
   cJSON_AddStringToObject (o, "method", "dv-object");
   cJSON_AddStringToObject (o, "lighting", self->lighting ? self->lighting : "");
@@ -196,11 +207,11 @@ pl_benchmark_report_text (PlBenchmark *self)
   if (self->error)
     g_string_append_printf (s, "benchmark failed: %s\n", self->error);
   g_string_append_printf (s, "%s, dv-object, 3D view %d×%d (plan %d px, window %d×%d), %s lighting, "
-                          "illumination textures %s, %s\n",
+                          "illumination textures %s, %s, window drawn with %s\n",
                           self->scene_name ? self->scene_name : "(no scene)", self->gl_width, self->gl_height,
                           self->opt.view_only ? 0 : self->plan_width, self->window_width, self->window_height,
                           self->lighting ? self->lighting : "?", self->illumination ? "on" : "off",
-                          self->renderer ? self->renderer : "(no GL)");
+                          self->renderer ? self->renderer : "(no GL)", window_drawing (self));
   g_string_append_printf (s, "tour: %.1f s at %.3g× speed, tour frames %d to %d, %u frames drawn\n",
                           self->tour_wall_s, self->opt.speed, self->first_tour_frame, self->last_tour_frame,
                           self->gl->len);

@@ -6,6 +6,7 @@
 #include <glib/gi18n.h>
 
 #include "pl-catalog-panel.h"
+#include "pl-follow.h"
 
 struct _PlCatalogPanel {
   GtkWidget   parent_instance;
@@ -179,13 +180,11 @@ on_selected (GObject *doc, GParamSpec *pspec, gpointer data)
 void
 pl_catalog_panel_set_document (PlCatalogPanel *self, PlDocument *doc)
 {
-  if (self->doc)
-    g_signal_handlers_disconnect_by_data (self->doc, self);
-  g_set_object (&self->doc, doc);
+  if (!pl_follow (self, (gpointer *) &self->doc, doc, "changed", G_CALLBACK (on_document_changed),
+                  "notify::selected", G_CALLBACK (on_selected), NULL))
+    return;
   if (doc)
     {
-      g_signal_connect_object (doc, "changed", G_CALLBACK (on_document_changed), self, 0);
-      g_signal_connect_object (doc, "notify::selected", G_CALLBACK (on_selected), self, 0);
       PlScene *scene = pl_document_get_scene (doc);
       fill_list (self, scene ? scene->catalog : NULL);
     }

@@ -5,6 +5,7 @@
 
 #include "pl-gl-view.h"
 #include "pl-walk.h"
+#include "pl-frame-ring.h"
 
 G_BEGIN_DECLS
 
@@ -34,6 +35,12 @@ struct _PlGlView {
   guint         frame_count;
   gint64        last_frame_us;
 
+  /* Read-back for a window drawn in software (pl-gl-view-readback.c). */
+  gboolean      readback;          /* read each frame back after rendering it */
+  gboolean      readback_allowed;  /* pl_gl_view_set_read_back() */
+  PlFrameRing  *readback_ring;
+  cairo_surface_t *readback_image; /* the last frame read back (in the ring); NULL: none */
+
   /* Camera */
   PlWalker      walker;
   gboolean      placed;
@@ -60,6 +67,17 @@ void _pl_gl_view_emit_view_changed (PlGlView *self);
 void _pl_gl_view_notify_playing    (PlGlView *self);
 /* The camera moved or turned: render, and tell "view-changed" listeners. */
 void _pl_gl_view_camera_changed    (PlGlView *self);
+/* pl-gl-view-readback.c. TRUE when the window is drawn by GTK's cairo
+ * renderer. read_back copies the frame just rendered (width × height device
+ * pixels, the area's framebuffer) into the view's texture; drop forgets it
+ * (nothing rendered); clear frees everything; append shows it, FALSE when
+ * there is none to show. */
+gboolean _pl_gl_view_window_is_software (PlGlView *self);
+void     _pl_gl_view_read_back          (PlGlView *self, int width, int height);
+void     _pl_gl_view_drop_read_back     (PlGlView *self);
+void     _pl_gl_view_clear_read_back    (PlGlView *self);
+gboolean _pl_gl_view_append_read_back   (PlGlView *self, GtkSnapshot *snapshot);
+
 /* Adds the key, focus, drag, click and scroll controllers. */
 void _pl_gl_view_init_input        (PlGlView *self);
 

@@ -198,6 +198,28 @@ pl_gl_view_unrealize (GtkWidget *widget)
   GTK_WIDGET_CLASS (pl_gl_view_parent_class)->unrealize (widget);
 }
 
+/* In a window GTK draws in software the frame is shown as read back
+ * (pl-gl-view-readback.c): the area's own node, with its GL texture, is
+ * made (so the area renders) and dropped. */
+static void
+pl_gl_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
+{
+  PlGlView *self = PL_GL_VIEW (widget);
+  self->readback = self->readback_allowed && _pl_gl_view_window_is_software (self);
+  if (!self->readback)
+    {
+      _pl_gl_view_drop_read_back (self);
+      GTK_WIDGET_CLASS (pl_gl_view_parent_class)->snapshot (widget, snapshot);
+      return;
+    }
+  GtkSnapshot *inner = gtk_snapshot_new ();
+  GTK_WIDGET_CLASS (pl_gl_view_parent_class)->snapshot (widget, inner);
+  GskRenderNode *node = gtk_snapshot_free_to_node (inner);
+  if (!_pl_gl_view_append_read_back (self, snapshot) && node != NULL)
+    gtk_snapshot_append_node (snapshot, node);
+  g_clear_pointer (&node, gsk_render_node_unref);
+}
+
 static gboolean
 pl_gl_view_render (GtkGLArea *area, GdkGLContext *context)
 {
@@ -214,6 +236,7 @@ pl_gl_view_render (GtkGLArea *area, GdkGLContext *context)
       const float *c = self->options.clear_color;
       glClearColor (c[0], c[1], c[2], c[3]);
       glClear (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      _pl_gl_view_drop_read_back (self);
       return TRUE;
     }
   for (guint i = 0; i < self->pending_objects->len; i++)
@@ -243,8 +266,11 @@ pl_gl_view_render (GtkGLArea *area, GdkGLContext *context)
     {
       /* Only when measuring: the frame's GL work, done before GTK composites it. */
       glFinish ();
-      t2 = g_get_monotonic_time ();
     }
+  if (self->readback)
+    _pl_gl_view_read_back (self, (int) w, (int) h);
+  if (self->benchmark)
+    t2 = g_get_monotonic_time ();
 
   self->frame.method = self->method;
   self->frame.cull = self->set.stats;
@@ -289,6 +315,7 @@ pl_gl_view_finalize (GObject *object)
   g_array_unref (self->pending_frames);
   g_free (self->tool);
   g_free (self->gl_renderer);
+  _pl_gl_view_clear_read_back (self);
   G_OBJECT_CLASS (pl_gl_view_parent_class)->finalize (object);
 }
 
@@ -327,6 +354,7 @@ pl_gl_view_class_init (PlGlViewClass *klass)
   object_class->set_property = pl_gl_view_set_property;
   widget_class->realize = pl_gl_view_realize;
   widget_class->unrealize = pl_gl_view_unrealize;
+  widget_class->snapshot = pl_gl_view_snapshot;
   area_class->render = pl_gl_view_render;
 
   props[PROP_PLAYING] = g_param_spec_boolean ("playing", NULL, NULL, FALSE,
@@ -348,6 +376,7 @@ pl_gl_view_class_init (PlGlViewClass *klass)
 static void
 pl_gl_view_init (PlGlView *self)
 {
+  self->readback_allowed = TRUE;
   GtkWidget *widget = GTK_WIDGET (self);
   GtkGLArea *area = GTK_GL_AREA (self);
   gtk_gl_area_set_required_version (area, 3, 3);

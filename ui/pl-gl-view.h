@@ -73,6 +73,12 @@ guint               pl_gl_view_get_frame_count (PlGlView *view);
  * reports that time as finish_ns, so a frame's GPU work is measured with it.
  * Off by default: a normal frame never waits. */
 void                pl_gl_view_set_benchmark  (PlGlView *view, gboolean benchmark);
+/* In a window GTK draws with its cairo renderer, the view reads each frame
+ * back and hands GTK that image (TRUE, the default), which GTK 4.8 paints
+ * far faster than it converts the area's own GL texture; FALSE hands over
+ * the texture as a plain GtkGLArea does (tests compare the two). No effect
+ * with GTK's GL renderer. */
+void                pl_gl_view_set_read_back  (PlGlView *view, gboolean allowed);
 /* GL_RENDERER of the view's context ("llvmpipe (LLVM 15.0.6, 256 bits)"),
  * NULL before it is realized. */
 const char         *pl_gl_view_get_gl_renderer (PlGlView *view);

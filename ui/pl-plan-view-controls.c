@@ -156,27 +156,9 @@ overlay_button (const char *label, const char *target, const char *tooltip)
   return b;
 }
 
-static void
-ensure_css (void)
-{
-  static gboolean done;
-  if (done || gdk_display_get_default () == NULL)
-    return;
-  done = TRUE;
-  g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
-  gtk_css_provider_load_from_data (css,
-                                   ".pl-plan-panel { background-color: alpha(@theme_base_color, 0.92);"
-                                   " border-radius: 8px; padding: 4px 8px;"
-                                   " box-shadow: 0 1px 3px alpha(black, 0.25); }"
-                                   ".pl-plan-legend { font-size: smaller; }", -1);
-  gtk_style_context_add_provider_for_display (gdk_display_get_default (), GTK_STYLE_PROVIDER (css),
-                                              GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
-}
-
 void
 _pl_plan_view_build_controls (PlPlanView *self)
 {
-  ensure_css ();
   GtkWidget *top = gtk_box_new (GTK_ORIENTATION_HORIZONTAL, 6);
   gtk_widget_set_valign (top, GTK_ALIGN_START);
   gtk_widget_set_margin_start (top, 8);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "pl-plan-view.h"
+#include "pl-frame-ring.h"
 
 G_BEGIN_DECLS
 
@@ -14,6 +15,31 @@ typedef enum {
   PLAN_DRAG_OBJECT,     /* moving furniture */
   PLAN_DRAG_CLICK,      /* pressed; becomes a pan once it moves */
 } PlanDragMode;
+
+/* One cached layer of the plan (pl-plan-view-cache.c) and what it was
+ * drawn for. */
+typedef struct {
+  cairo_surface_t      *surface;   /* ARGB32 of the painted area, device pixels; NULL: none */
+  const PlScene        *scene;     /* NULL: invalidated */
+  guint64               revision;
+  guint                 storey;
+  PlPlanShow            show;
+  gint                  selected;
+  int                   scale;
+  cairo_rectangle_int_t area;
+  PlPlanTransform       t;
+  PlPlanStyle           style;
+  GByteArray           *marks;     /* culling marks, a byte per cell or object */
+  guint                 builds;    /* times painted */
+} PlPlanLayerCache;
+
+typedef struct {
+  gboolean          enabled;
+  PlPlanLayerCache  under;         /* background and cells */
+  PlPlanLayerCache  over;          /* portals, walls, doors, furniture, selection, names */
+  GByteArray       *scratch;
+  PlFrameRing      *ring;          /* the frames' images */
+} PlPlanCache;
 
 struct _PlPlanView {
   GtkWidget       parent_instance;
@@ -47,6 +73,8 @@ struct _PlPlanView {
   PlView              shown_view;
   const PlVisibleSet *shown_set;
   gint                shown_step;
+
+  PlPlanCache     cache;
 
   /* The last drawing. */
   PlPlanFrame     last_frame;
@@ -93,6 +121,15 @@ void     _pl_plan_view_fill_storeys   (PlPlanView *self);
 void     _pl_plan_view_update_legend  (PlPlanView *self);
 void     _pl_plan_view_schedule_sync  (PlPlanView *self);
 gboolean _pl_plan_view_update_style   (PlPlanView *self);
+
+/* pl-plan-view-cache.c: the cached layers and the frame's texture. Appends
+ * frame `f` painted into `area` (widget pixels, whole numbers) as one
+ * texture; invalidate drops the layers' keys (the document changed). */
+void  _pl_plan_view_init_cache       (PlPlanView *self);
+void  _pl_plan_view_clear_cache      (PlPlanView *self);
+void  _pl_plan_view_invalidate_cache (PlPlanView *self);
+void  _pl_plan_view_append_plan      (PlPlanView *self, GtkSnapshot *snapshot, const PlPlanFrame *f,
+                                      const graphene_rect_t *area);
 
 /* Installs the gestures and the key controller (pl-plan-view-input.c). */
 void  _pl_plan_view_init_input   (PlPlanView *self);

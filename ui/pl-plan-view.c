@@ -9,6 +9,7 @@
 #include <glib/gi18n.h>
 
 #include "pl-plan-view-private.h"
+#include "pl-follow.h"
 
 G_DEFINE_FINAL_TYPE (PlPlanView, pl_plan_view, GTK_TYPE_WIDGET)
 
@@ -207,6 +208,27 @@ painted_area (PlPlanView *self, PlScene *scene, int w, int h)
   return GRAPHENE_RECT_INIT ((float) x0, (float) y0, (float) (x1 - x0), (float) (y1 - y0));
 }
 
+/* The painter's background around `area` as plain colour nodes: they stay
+ * the same from frame to frame, and leaving the area out keeps GSK from
+ * filling pixels that the plan's opaque texture covers anyway. */
+static void
+append_background (PlPlanView *self, GtkSnapshot *snapshot, const graphene_rect_t *area, int w, int h)
+{
+  const PlRgba *bg = &pl_plan_painter_get_style (self->painter)->background;
+  const GdkRGBA color = { bg->r, bg->g, bg->b, bg->a };
+  float x0 = area->origin.x, y0 = area->origin.y;
+  float x1 = x0 + area->size.width, y1 = y0 + area->size.height;
+  graphene_rect_t around[4] = {
+    GRAPHENE_RECT_INIT (0, 0, w, y0),                 /* above */
+    GRAPHENE_RECT_INIT (0, y1, w, h - y1),            /* below */
+    GRAPHENE_RECT_INIT (0, y0, x0, y1 - y0),          /* left */
+    GRAPHENE_RECT_INIT (x1, y0, w - x1, y1 - y0),     /* right */
+  };
+  for (guint k = 0; k < G_N_ELEMENTS (around); k++)
+    if (around[k].size.width > 0 && around[k].size.height > 0)
+      gtk_snapshot_append_color (snapshot, &color, &around[k]);
+}
+
 static void
 pl_plan_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
 {
@@ -245,19 +267,10 @@ pl_plan_view_snapshot (GtkWidget *widget, GtkSnapshot *snapshot)
           f->pvs_objects = &self->pvs_objects;
         }
       graphene_rect_t area = painted_area (self, scene, w, h);
-      if (area.size.width < w || area.size.height < h)
-        {
-          /* The rest is the painter's background as a plain colour node,
-           * which stays the same from frame to frame: GTK redraws none of it. */
-          const PlRgba *bg = &pl_plan_painter_get_style (self->painter)->background;
-          gtk_snapshot_append_color (snapshot, &(GdkRGBA) { bg->r, bg->g, bg->b, bg->a },
-                                     &GRAPHENE_RECT_INIT (0, 0, w, h));
-        }
-      cairo_t *cr = gtk_snapshot_append_cairo (snapshot, &area);
+      append_background (self, snapshot, &area, w, h);
       gint64 t0 = g_get_monotonic_time ();
-      pl_plan_painter_draw (self->painter, cr, &self->t, f);
+      _pl_plan_view_append_plan (self, snapshot, f, &area);
       self->last_draw_us = (double) (g_get_monotonic_time () - t0);
-      cairo_destroy (cr);
       self->have_last = TRUE;
       self->draw_count++;
       if (self->draw_count % 200 == 1)
@@ -312,6 +325,7 @@ on_document_changed (PlDocument *doc, guint flags, gpointer changes, gpointer da
       self->shown_trace = NULL;
       _pl_plan_view_fill_storeys (self);
     }
+  _pl_plan_view_invalidate_cache (self);
   _pl_plan_view_invalidate (self);
 }
 
@@ -324,17 +338,9 @@ on_selected_notify (GObject *doc, GParamSpec *pspec, gpointer data)
 void
 pl_plan_view_set_document (PlPlanView *self, PlDocument *doc)
 {
-  if (self->doc == doc)
-    return;
-  if (self->doc)
-    g_signal_handlers_disconnect_by_data (self->doc, self);
-  g_set_object (&self->doc, doc);
-  if (doc)
-    {
-      g_signal_connect_object (doc, "changed", G_CALLBACK (on_document_changed), self, 0);
-      g_signal_connect_object (doc, "notify::selected", G_CALLBACK (on_selected_notify), self, 0);
-    }
-  on_document_changed (doc, PL_DOCUMENT_SCENE, NULL, self);
+  if (pl_follow (self, (gpointer *) &self->doc, doc, "changed", G_CALLBACK (on_document_changed),
+                 "notify::selected", G_CALLBACK (on_selected_notify), NULL))
+    on_document_changed (doc, PL_DOCUMENT_SCENE, NULL, self);
 }
 
 static void
@@ -346,14 +352,8 @@ on_view_changed (PlGlView *gl_view, gpointer data)
 void
 pl_plan_view_set_gl_view (PlPlanView *self, PlGlView *gl_view)
 {
-  if (self->gl_view == gl_view)
-    return;
-  if (self->gl_view)
-    g_signal_handlers_disconnect_by_data (self->gl_view, self);
-  g_set_object (&self->gl_view, gl_view);
-  if (gl_view)
-    g_signal_connect_object (gl_view, "view-changed", G_CALLBACK (on_view_changed), self, 0);
-  _pl_plan_view_invalidate (self);
+  if (pl_follow (self, (gpointer *) &self->gl_view, gl_view, "view-changed", G_CALLBACK (on_view_changed), NULL))
+    _pl_plan_view_invalidate (self);
 }
 
 void
@@ -481,6 +481,7 @@ pl_plan_view_finalize (GObject *object)
   pl_bitset_clear (&self->pvs_cells);
   pl_bitset_clear (&self->pvs_objects);
   pl_dv_trace_free (self->trace);
+  _pl_plan_view_clear_cache (self);
   pl_plan_painter_free (self->painter);
   g_free (self->tool);
   G_OBJECT_CLASS (pl_plan_view_parent_class)->finalize (object);
@@ -533,6 +534,7 @@ pl_plan_view_init (PlPlanView *self)
   self->drag_object = -1;
   self->press_door = -1;
   self->stale = TRUE;
+  _pl_plan_view_init_cache (self);
   pl_plan_transform_init (&self->t, 1, 1);
   gtk_widget_set_focusable (widget, TRUE);
   gtk_widget_set_hexpand (widget, TRUE);

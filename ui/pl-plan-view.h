@@ -68,6 +68,14 @@ const PlPlanFrame *pl_plan_view_get_last_frame (PlPlanView *view, double *draw_u
 /* Draws done so far (tests wait on it). */
 guint       pl_plan_view_get_draw_count (PlPlanView *view);
 
+/* The plan's static layers (cells by culling state below the sight;
+ * walls, doors, furniture and names above it) are kept between frames and
+ * repainted only when what they show changed. FALSE paints every layer on
+ * every frame (tests compare the two); TRUE by default. */
+void        pl_plan_view_set_caching   (PlPlanView *view, gboolean caching);
+/* How many times the lower and the upper cached layer were painted. */
+void        pl_plan_view_get_cache_builds (PlPlanView *view, guint *lower, guint *upper);
+
 /* Makes a plan view for `window` (its document, its 3D view, its "method"
  * and "tool" properties) and puts it in the window's "plan_view_slot". */
 PlPlanView *pl_plan_view_attach        (PlWindow *window);

@@ -86,24 +86,9 @@ heading (const char *text)
   return l;
 }
 
-static void
-ensure_css (void)
-{
-  static gboolean done;
-  if (done || gdk_display_get_default () == NULL)
-    return;
-  done = TRUE;
-  g_autoptr (GtkCssProvider) css = gtk_css_provider_new ();
-  gtk_css_provider_load_from_data (css, ".pl-stats-value { font-feature-settings: \"tnum\"; }"
-                                        ".pl-stats-drawn { color: mix(@theme_selected_bg_color, @theme_fg_color, 0.25); }", -1);
-  gtk_style_context_add_provider_for_display (gdk_display_get_default (), GTK_STYLE_PROVIDER (css),
-                                              GTK_STYLE_PROVIDER_PRIORITY_APPLICATION);
-}
-
 void
 _pl_stats_panel_build (PlStatsPanel *self)
 {
-  ensure_css ();
   GtkWidget *box = gtk_box_new (GTK_ORIENTATION_VERTICAL, 6);
   gtk_widget_set_parent (box, GTK_WIDGET (self));
   /* The page is called Statistics: the table starts with the two methods. */
@@ -119,6 +104,8 @@ _pl_stats_panel_build (PlStatsPanel *self)
     {
       self->header[col] = cell_label (col == COL_DV ? _("DV objects") : _("PVS + VFC"), 1, "heading");
       gtk_widget_set_hexpand (self->header[col], TRUE);
+      /* pl-stats-panel.c swaps it with the style class of the method drawn. */
+      gtk_widget_set_tooltip_text (self->header[col], _("Run on the same view for comparison"));
       gtk_grid_attach (GTK_GRID (grid), self->header[col], 1 + col, 0, 1, 1);
     }
   for (guint row = 0; row < N_ROWS; row++)

@@ -10,9 +10,13 @@
 G_BEGIN_DECLS
 
 /* Labels change at most this often (ms), so numbers stay readable while
- * the tour plays; the last frame is always shown once things settle. */
-#define LABEL_INTERVAL_MS 120
-#define PLOT_INTERVAL_MS  50
+ * the tour plays; the last frame is always shown once things settle. The
+ * plot scrolls at 10 Hz. Both are far below the frame rate on purpose: a
+ * changed label is laid out again and the plot is painted and uploaded
+ * again, and GTK redraws the whole window on every frame, so their cost
+ * counts on every frame they change. */
+#define LABEL_INTERVAL_MS 200
+#define PLOT_INTERVAL_MS  100
 /* Frames further apart than this are not a frame rate. */
 #define CONTINUOUS_MS 250.0
 

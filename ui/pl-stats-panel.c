@@ -10,6 +10,7 @@
 #include <glib/gi18n.h>
 
 #include "pl-stats-panel-private.h"
+#include "pl-follow.h"
 
 G_DEFINE_FINAL_TYPE (PlStatsPanel, pl_stats_panel, GTK_TYPE_WIDGET)
 
@@ -213,15 +214,18 @@ update_labels (PlStatsPanel *self)
       gboolean dv_drawn = _pl_stats_is_dv (r->method), pvs_drawn = r->method == PL_CULL_PVS_VFC;
       /* The method the 3D view drew is in the accent colour. */
       gboolean drawn[N_COLS] = { dv_drawn, pvs_drawn };
+      /* Only on a change: a style class change restyles the label, and
+       * setting a tooltip, even the same one, goes to the X server. */
       for (guint col = 0; col < N_COLS; col++)
-        {
-          if (drawn[col])
-            gtk_widget_add_css_class (self->header[col], "pl-stats-drawn");
-          else
-            gtk_widget_remove_css_class (self->header[col], "pl-stats-drawn");
-          gtk_widget_set_tooltip_text (self->header[col], drawn[col] ? _("Drawn in the 3D view")
-                                                                     : _("Run on the same view for comparison"));
-        }
+        if (drawn[col] != gtk_widget_has_css_class (self->header[col], "pl-stats-drawn"))
+          {
+            if (drawn[col])
+              gtk_widget_add_css_class (self->header[col], "pl-stats-drawn");
+            else
+              gtk_widget_remove_css_class (self->header[col], "pl-stats-drawn");
+            gtk_widget_set_tooltip_text (self->header[col], drawn[col] ? _("Drawn in the 3D view")
+                                                                       : _("Run on the same view for comparison"));
+          }
       g_autofree char *cpu = g_strdup_printf (_("%.2f ms (%s)"), r->cpu_ns / 1e6, method_title (r->method));
       set_text (self->cpu_value, cpu);
       g_autofree char *rate = self->fps > 0 ? g_strdup_printf (_("%.1f ms, %.0f fps"), r->interval_ms, self->fps)
@@ -381,26 +385,14 @@ on_document_changed (PlDocument *doc, guint flags, gpointer changes, gpointer da
 void
 pl_stats_panel_set_document (PlStatsPanel *self, PlDocument *doc)
 {
-  if (self->doc == doc)
-    return;
-  if (self->doc)
-    g_signal_handlers_disconnect_by_data (self->doc, self);
-  g_set_object (&self->doc, doc);
-  if (doc)
-    g_signal_connect_object (doc, "changed", G_CALLBACK (on_document_changed), self, 0);
-  on_document_changed (doc, PL_DOCUMENT_SCENE, NULL, self);
+  if (pl_follow (self, (gpointer *) &self->doc, doc, "changed", G_CALLBACK (on_document_changed), NULL))
+    on_document_changed (doc, PL_DOCUMENT_SCENE, NULL, self);
 }
 
 void
 pl_stats_panel_set_gl_view (PlStatsPanel *self, PlGlView *gl_view)
 {
-  if (self->gl_view == gl_view)
-    return;
-  if (self->gl_view)
-    g_signal_handlers_disconnect_by_data (self->gl_view, self);
-  g_set_object (&self->gl_view, gl_view);
-  if (gl_view)
-    g_signal_connect_object (gl_view, "frame", G_CALLBACK (on_frame), self, 0);
+  pl_follow (self, (gpointer *) &self->gl_view, gl_view, "frame", G_CALLBACK (on_frame), NULL);
 }
 
 /* ---- object ---- */

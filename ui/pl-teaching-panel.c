@@ -9,6 +9,7 @@
 #include <glib/gi18n.h>
 
 #include "pl-teaching-panel-private.h"
+#include "pl-follow.h"
 
 G_DEFINE_FINAL_TYPE (PlTeachingPanel, pl_teaching_panel, GTK_TYPE_WIDGET)
 
@@ -186,14 +187,8 @@ on_document_changed (PlDocument *doc, guint flags, gpointer changes, gpointer da
 void
 pl_teaching_panel_set_document (PlTeachingPanel *self, PlDocument *doc)
 {
-  if (self->doc == doc)
-    return;
-  if (self->doc)
-    g_signal_handlers_disconnect_by_data (self->doc, self);
-  g_set_object (&self->doc, doc);
-  if (doc)
-    g_signal_connect_object (doc, "changed", G_CALLBACK (on_document_changed), self, 0);
-  pl_teaching_panel_release (self);
+  if (pl_follow (self, (gpointer *) &self->doc, doc, "changed", G_CALLBACK (on_document_changed), NULL))
+    pl_teaching_panel_release (self);
 }
 
 void

@@ -22,6 +22,7 @@ struct _PlWindow {
   GtkWidget      *redo_button;
   GtkPaned       *side_paned;
   GtkPaned       *main_paned;
+  guint           plan_restore;    /* idle giving the plan its stored width back (pl-window.c) */
   GtkBox         *plan_view_slot;
   GtkBox         *stats_slot;
   GtkBox         *teaching_slot;
@@ -72,5 +73,10 @@ void  _pl_window_init_files       (PlWindow *self);
 void  _pl_window_dispose_files    (PlWindow *self);
 gboolean _pl_window_close_request (GtkWindow *window);
 void  _pl_window_class_init_edit  (GtkWidgetClass *widget_class);
+
+/* pl-window-plan-width.c: shows the stored plan width and keeps the setting
+ * as the user sets it (not as a narrow window clamps it). Call once the
+ * window's settings exist. */
+void _pl_window_init_plan_width (PlWindow *self);
 
 G_END_DECLS

@@ -399,6 +399,7 @@ pl_window_dispose (GObject *object)
 {
   PlWindow *self = PL_WINDOW (object);
   _pl_window_dispose_files (self);
+  g_clear_handle_id (&self->plan_restore, g_source_remove);
   g_clear_handle_id (&self->message_timeout, g_source_remove);
   if (self->doc)
     g_signal_handlers_disconnect_by_data (self->doc, self);
@@ -528,7 +529,7 @@ pl_window_init (PlWindow *self)
   g_settings_bind (self->settings, "side-panel-visible", self, "side-panel-visible", G_SETTINGS_BIND_DEFAULT);
   g_signal_connect_object (self->side_stack, "notify::visible-child-name", G_CALLBACK (on_side_page_notify), self, 0);
   g_settings_bind (self->settings, "side-page", self, "side-page", G_SETTINGS_BIND_DEFAULT);
-  g_settings_bind (self->settings, "plan-position", self->main_paned, "position", G_SETTINGS_BIND_DEFAULT);
+  _pl_window_init_plan_width (self);
   g_signal_connect_object (self->settings, "changed::lighting", G_CALLBACK (on_settings_changed), self, 0);
   g_signal_connect_object (self->settings, "changed::illumination-textures", G_CALLBACK (on_settings_changed), self, 0);
   g_signal_connect_object (self->settings, "changed::autosave-interval", G_CALLBACK (on_settings_changed), self, 0);

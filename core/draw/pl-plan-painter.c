@@ -485,12 +485,22 @@ draw_labels (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, const PlPl
 void
 pl_plan_painter_draw (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, const PlPlanFrame *f)
 {
+  pl_plan_painter_draw_layers (p, cr, t, f, PL_PLAN_LAYERS_ALL);
+}
+
+void
+pl_plan_painter_draw_layers (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, const PlPlanFrame *f,
+                             PlPlanLayers layers)
+{
   g_return_if_fail (f->scene != NULL);
   const PlScene *s = f->scene;
   cairo_save (cr);
   cairo_get_matrix (cr, &p->base);
-  _pl_plan_set_color (cr, &p->style.background);
-  cairo_paint (cr);
+  if (layers & PL_PLAN_LAYER_CELLS)
+    {
+      _pl_plan_set_color (cr, &p->style.background);
+      cairo_paint (cr);
+    }
 
   pl_plan_transform_apply (t, cr);
   p->px = 1 / t->scale;
@@ -502,8 +512,9 @@ pl_plan_painter_draw (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, c
   cairo_set_line_join (cr, CAIRO_LINE_JOIN_MITER);
   _pl_plan_sync_openings (p, s);
 
-  draw_cells (p, cr, f);
-  if (f->show & PL_PLAN_SHOW_WEDGES)
+  if (layers & PL_PLAN_LAYER_CELLS)
+    draw_cells (p, cr, f);
+  if ((layers & PL_PLAN_LAYER_SIGHT) && (f->show & PL_PLAN_SHOW_WEDGES))
     {
       if (f->overlay == PL_PLAN_OVERLAY_DV && f->trace != NULL)
         draw_dv_wedges (p, cr, f);
@@ -514,17 +525,23 @@ pl_plan_painter_draw (PlPlanPainter *p, cairo_t *cr, const PlPlanTransform *t, c
           draw_frustum (p, cr, f, &w, &p->style.frustum);
         }
     }
-  if (f->show & PL_PLAN_SHOW_PORTALS)
-    _pl_plan_draw_portals (p, cr, f);
-  _pl_plan_draw_walls (p, cr, f);
-  _pl_plan_draw_openings (p, cr, f);
-  _pl_plan_draw_objects (p, cr, f);
-  if (f->trace != NULL)
-    draw_highlight (p, cr, f);
-  draw_selection (p, cr, f);
-  if (f->show & PL_PLAN_SHOW_LABELS)
-    draw_labels (p, cr, t, f);
-  if ((f->show & PL_PLAN_SHOW_VIEWER) && f->view != NULL)
+  if (layers & PL_PLAN_LAYER_BUILT)
+    {
+      if (f->show & PL_PLAN_SHOW_PORTALS)
+        _pl_plan_draw_portals (p, cr, f);
+      _pl_plan_draw_walls (p, cr, f);
+      _pl_plan_draw_openings (p, cr, f);
+      _pl_plan_draw_objects (p, cr, f);
+    }
+  if (layers & PL_PLAN_LAYER_MARKS)
+    {
+      if (f->trace != NULL)
+        draw_highlight (p, cr, f);
+      draw_selection (p, cr, f);
+      if (f->show & PL_PLAN_SHOW_LABELS)
+        draw_labels (p, cr, t, f);
+    }
+  if ((layers & PL_PLAN_LAYER_VIEWER) && (f->show & PL_PLAN_SHOW_VIEWER) && f->view != NULL)
     draw_viewer (p, cr, f);
   cairo_restore (cr);
 }

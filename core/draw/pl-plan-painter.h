@@ -172,9 +172,29 @@ G_DEFINE_AUTOPTR_CLEANUP_FUNC (PlPlanPainter, pl_plan_painter_free)
 
 /* Draws `frame` into cr through `t` (the whole viewport is painted: the
  * background first). cr's state is saved and restored; only what lies in
- * cr's clip is drawn. */
+ * cr's clip is drawn. The same as pl_plan_painter_draw_layers() with
+ * PL_PLAN_LAYERS_ALL. */
 void           pl_plan_painter_draw      (PlPlanPainter *painter, cairo_t *cr, const PlPlanTransform *t,
                                           const PlPlanFrame *frame);
+
+/* The painter's layers, bottom to top. A caller that keeps some of them
+ * (the plan view caches the ones that change only with the scene, the
+ * zoom or the culling marks) draws the others alone and composites them in
+ * this order: the result equals pl_plan_painter_draw() up to rounding. */
+typedef enum {
+  PL_PLAN_LAYER_CELLS  = 1 << 0,  /* the background, cells by culling state, stairwells, cell outlines */
+  PL_PLAN_LAYER_SIGHT  = 1 << 1,  /* DV's wedges or the PVS overlay's frustum (PL_PLAN_SHOW_WEDGES) */
+  PL_PLAN_LAYER_BUILT  = 1 << 2,  /* portals, walls, windows, doors, furniture by culling state */
+  PL_PLAN_LAYER_MARKS  = 1 << 3,  /* the highlighted trace step, the selection, the cells' names */
+  PL_PLAN_LAYER_VIEWER = 1 << 4,  /* the viewer and its frustum */
+  PL_PLAN_LAYERS_ALL   = 0x1f,
+} PlPlanLayers;
+
+/* Draws only `layers` of `frame` (the background comes with
+ * PL_PLAN_LAYER_CELLS; without it what is drawn goes over cr's content).
+ * State, clip and skipping as pl_plan_painter_draw(). */
+void           pl_plan_painter_draw_layers (PlPlanPainter *painter, cairo_t *cr, const PlPlanTransform *t,
+                                            const PlPlanFrame *frame, PlPlanLayers layers);
 
 /* ---- picking (plan view clicks) ---- */
 
