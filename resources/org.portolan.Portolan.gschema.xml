@@ -28,8 +28,7 @@
          by its cairo renderer, which redraws only what changed; "automatic"
          cairo when OpenGL is a software rasterizer (Mesa llvmpipe), else
          OpenGL. Read at start-up; GSK_RENDERER in the environment overrides
-         it; the 3D view renders with OpenGL either way (ui/pl-window-drawing.c).
-         No summary yet: po/de.po has no translation for one. -->
+         it; the 3D view renders with OpenGL either way (ui/pl-window-drawing.c). -->
     <key name="window-drawing" type="s">
       <choices>
         <choice value="automatic"/>
@@ -37,6 +36,8 @@
         <choice value="software"/>
       </choices>
       <default>"automatic"</default>
+      <summary>Window drawing</summary>
+      <description>How the windows are drawn: with OpenGL, with software that redraws only what changed, or automatically (software when OpenGL itself runs on the processor). Read at start-up.</description>
     </key>
     <key name="illumination-textures" type="b">
       <default>true</default>

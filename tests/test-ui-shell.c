@@ -234,6 +234,74 @@ test_shortcuts_window (void)
   gtk_window_destroy (shortcuts);
 }
 
+/* ---- preferences ---- */
+
+/* The n-th GtkDropDown under `root`, depth first in widget order. */
+static GtkWidget *
+nth_dropdown (GtkWidget *root, guint n)
+{
+  guint seen = 0;
+  GList *todo = g_list_prepend (NULL, root);
+  GtkWidget *found = NULL;
+  while (todo != NULL && found == NULL)
+    {
+      GtkWidget *w = todo->data;
+      todo = g_list_delete_link (todo, todo);
+      if (GTK_IS_DROP_DOWN (w) && seen++ == n)
+        found = w;
+      /* Depth first in order: push the children last-first. */
+      for (GtkWidget *c = gtk_widget_get_last_child (w); c; c = gtk_widget_get_prev_sibling (c))
+        todo = g_list_prepend (todo, c);
+    }
+  g_list_free (todo);
+  return found;
+}
+
+/* The Preferences window opens without warnings; each drop-down writes its
+ * setting's value for the row chosen and follows the setting when it
+ * changes elsewhere; the window-drawing choice is one of them. */
+static void
+test_preferences (void)
+{
+  guint warnings = pl_ui_gtk_warnings ();
+  g_action_group_activate_action (G_ACTION_GROUP (pl_ui_app ()), "preferences", NULL);
+  GtkWindow *prefs = NULL;
+  GList *windows = gtk_window_list_toplevels ();
+  for (GList *l = windows; l; l = l->next)
+    if (g_strcmp0 (G_OBJECT_TYPE_NAME (l->data), "PlPreferences") == 0)
+      prefs = l->data;
+  g_list_free (windows);
+  g_assert_nonnull (prefs);
+  gtk_test_widget_wait_for_draw (GTK_WIDGET (prefs));
+
+  g_autoptr (GSettings) settings = pl_settings_new ();
+  struct { const char *key; const char *values[7]; } rows[] = {
+    { "method", { "none", "vfc-box", "vfc-circle", "pvs+vfc", "dv-object", "dv-polygon", NULL } },
+    { "lighting", { "shader", "software", NULL } },
+    { "window-drawing", { "automatic", "gl", "software", NULL } },
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (rows); i++)
+    {
+      GtkWidget *dd = nth_dropdown (GTK_WIDGET (prefs), i);
+      g_assert_nonnull (dd);
+      g_autofree char *saved = g_settings_get_string (settings, rows[i].key);
+      for (guint r = 0; rows[i].values[r] != NULL; r++)
+        {
+          gtk_drop_down_set_selected (GTK_DROP_DOWN (dd), r);
+          g_autofree char *v = g_settings_get_string (settings, rows[i].key);
+          g_assert_cmpstr (v, ==, rows[i].values[r]);
+        }
+      /* And back: the setting moves the drop-down. */
+      g_settings_set_string (settings, rows[i].key, rows[i].values[0]);
+      g_assert_cmpuint (gtk_drop_down_get_selected (GTK_DROP_DOWN (dd)), ==, 0);
+      g_settings_set_string (settings, rows[i].key, saved);
+    }
+  g_assert_null (nth_dropdown (GTK_WIDGET (prefs), G_N_ELEMENTS (rows)));
+  pl_ui_settle (0.2);
+  g_assert_cmpuint (pl_ui_gtk_warnings (), ==, warnings);
+  gtk_window_destroy (prefs);
+}
+
 /* ---- benchmark mode ---- */
 
 static void
@@ -335,6 +403,7 @@ main (int argc, char **argv)
   g_test_add_func ("/ui-shell/side-panel", test_side_panel);
   g_test_add_func ("/ui-shell/plan-width", test_plan_width);
   g_test_add_func ("/ui-shell/shortcuts-window", test_shortcuts_window);
+  g_test_add_func ("/ui-shell/preferences", test_preferences);
   g_test_add_func ("/ui-shell/benchmark-mode", test_benchmark_mode);
   return pl_ui_harness_finish (g_test_run ());
 }

@@ -14,14 +14,16 @@ struct _PlPreferences {
   GtkWidget *illumination_switch;
   GtkWidget *side_panel_switch;
   GtkWidget *autosave_spin;
+  GtkWidget *window_drawing_dropdown;
   GSettings *settings;
 };
 
 G_DEFINE_FINAL_TYPE (PlPreferences, pl_preferences, GTK_TYPE_WINDOW)
 
-/* Rows of the two drop-downs, in the order of the .ui, as settings values. */
+/* Rows of the drop-downs, in the order of the .ui, as settings values. */
 static const char *const method_values[] = { "none", "vfc-box", "vfc-circle", "pvs+vfc", "dv-object", "dv-polygon", NULL };
 static const char *const lighting_values[] = { "shader", "software", NULL };
+static const char *const window_drawing_values[] = { "automatic", "gl", "software", NULL };
 
 /* A string setting to the row of a drop-down; `data` is the row values. */
 static gboolean
@@ -68,6 +70,7 @@ pl_preferences_class_init (PlPreferencesClass *klass)
   gtk_widget_class_bind_template_child (widget_class, PlPreferences, illumination_switch);
   gtk_widget_class_bind_template_child (widget_class, PlPreferences, side_panel_switch);
   gtk_widget_class_bind_template_child (widget_class, PlPreferences, autosave_spin);
+  gtk_widget_class_bind_template_child (widget_class, PlPreferences, window_drawing_dropdown);
   gtk_widget_class_add_binding_action (widget_class, GDK_KEY_Escape, 0, "window.close", NULL);
 }
 
@@ -86,6 +89,11 @@ pl_preferences_init (PlPreferences *self)
                    G_SETTINGS_BIND_DEFAULT);
   g_settings_bind (self->settings, "side-panel-visible", self->side_panel_switch, "active", G_SETTINGS_BIND_DEFAULT);
   g_settings_bind (self->settings, "autosave-interval", self->autosave_spin, "value", G_SETTINGS_BIND_DEFAULT);
+  /* Read once at start-up (pl-window-drawing.c): GTK picks a window's
+   * renderer when it first realizes it. */
+  g_settings_bind_with_mapping (self->settings, "window-drawing", self->window_drawing_dropdown, "selected",
+                                G_SETTINGS_BIND_DEFAULT, string_to_row, row_to_string,
+                                (gpointer) window_drawing_values, NULL);
 }
 
 GtkWidget *
