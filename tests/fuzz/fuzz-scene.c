@@ -6,11 +6,11 @@
  * display name and a line:column; an accepted input saves to a text that
  * loads back and saves to the same bytes.
  *
- * libFuzzer build (clang; see PLATFORM.md, "Sanitizers, fuzzing"):
- *   CC=clang meson setup /work/build-fuzz /work/main -Db_sanitize=address,undefined -Db_lundef=false
- *   ninja -C /work/build-fuzz tests/fuzz/fuzz-scene
- *   mkdir -p /tmp/fuzz-scene && /work/build-fuzz/tests/fuzz/fuzz-scene -max_total_time=120 \
- *       -dict=/work/main/tests/fuzz/scene.dict /tmp/fuzz-scene /work/main/tests/fuzz/corpus/scene
+ * libFuzzer build (clang), from the source tree:
+ *   CC=clang meson setup build-fuzz -Db_sanitize=address,undefined -Db_lundef=false
+ *   ninja -C build-fuzz tests/fuzz/fuzz-scene
+ *   mkdir -p /tmp/fuzz-scene && build-fuzz/tests/fuzz/fuzz-scene -max_total_time=120 \
+ *       -dict=tests/fuzz/scene.dict /tmp/fuzz-scene tests/fuzz/corpus/scene
  * Whenever the compiler is clang, tests/fuzz/meson.build defines this target
  * with -fsanitize=fuzzer, linked to a copy of the core built with coverage
  * instrumentation (-fsanitize=fuzzer-no-link) so that libFuzzer is guided by
