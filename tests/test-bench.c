@@ -7,6 +7,7 @@
 #include <cjson/cJSON.h>
 
 #include "tool-run.h"
+#include "test-util.h"
 
 /* `portolan-tool bench` with rendering, run as a program on a few frames at
  * a tiny size: the JSON carries every documented key, the pixel reference
@@ -78,15 +79,6 @@ test_json (void)
   cJSON_Delete (o);
 }
 
-static guint
-count_lines (const char *text)
-{
-  guint n = 0;
-  for (const char *p = text; *p; p++)
-    n += *p == '\n';
-  return n;
-}
-
 static void
 test_csv_and_charts (void)
 {
@@ -113,7 +105,7 @@ test_csv_and_charts (void)
 
   g_autofree char *rows = NULL;
   g_assert_true (g_file_get_contents (csv, &rows, NULL, &error));
-  g_assert_cmpuint (count_lines (rows), ==, 1 + 6 * 3);   /* header + 6 methods x 3 frames */
+  g_assert_cmpuint (test_util_count_lines (rows), ==, 1 + 6 * 3);   /* header + 6 methods x 3 frames */
   g_assert_true (g_str_has_prefix (rows, "method,frame,path_frame,"));
   g_assert_nonnull (strstr (rows, "\noracle,2,1408,"));   /* 3 frames spread over 1409: 0, 704, 1408 */
 

@@ -22,43 +22,6 @@
 #include "pl-plan-view.h"
 #include "pl-placement.h"
 
-static PlPlanView *plan (void) { return PL_PLAN_VIEW (pl_ui_slot_child ("plan_view_slot")); }
-
-static gboolean
-plan_draws_reach (gpointer data)
-{
-  return pl_plan_view_get_draw_count (plan ()) >= GPOINTER_TO_UINT (data);
-}
-
-/* Waits until the plan view has drawn again. */
-static void
-next_plan_draw (void)
-{
-  guint target = pl_plan_view_get_draw_count (plan ()) + 1;
-  gtk_widget_queue_draw (GTK_WIDGET (plan ()));
-  pl_ui_iterate_until (plan_draws_reach, GUINT_TO_POINTER (target), 20, "the plan to draw");
-}
-
-static gboolean
-ready (gpointer data)
-{
-  return pl_ui_scene () != NULL && pl_gl_view_get_frame_count (pl_ui_gl_view ()) > 0 &&
-         pl_plan_view_get_draw_count (plan ()) > 0 && gtk_widget_get_width (GTK_WIDGET (plan ())) > 100;
-}
-
-/* `widget`'s pixels as the window shows them (BGRA premultiplied, tightly
- * packed); free with g_free(). */
-static guchar *
-widget_pixels (GtkWidget *widget, int *width, int *height)
-{
-  g_autoptr (GdkTexture) tex = pl_ui_snapshot_widget (widget);
-  *width = gdk_texture_get_width (tex);
-  *height = gdk_texture_get_height (tex);
-  guchar *px = g_malloc ((gsize) *width * *height * 4);
-  gdk_texture_download (tex, px, (gsize) *width * 4);
-  return px;
-}
-
 /* The plan as shown now (from the cache) equals the same frame painted
  * whole: every pixel within `tolerance` on every channel (the layers are
  * composited in 8 bits, so a translucent edge may round differently). The
@@ -66,14 +29,14 @@ widget_pixels (GtkWidget *widget, int *width, int *height)
 static void
 assert_cache_matches_full_paint (const char *what)
 {
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
   int w, h, w2, h2;
-  g_autofree guchar *cached = widget_pixels (GTK_WIDGET (plan ()), &w, &h);
-  pl_plan_view_set_caching (plan (), FALSE);
-  next_plan_draw ();
-  g_autofree guchar *full = widget_pixels (GTK_WIDGET (plan ()), &w2, &h2);
-  pl_plan_view_set_caching (plan (), TRUE);
-  next_plan_draw ();
+  g_autofree guchar *cached = pl_ui_widget_pixels (GTK_WIDGET (pl_ui_plan_view ()), &w, &h);
+  pl_plan_view_set_caching (pl_ui_plan_view (), FALSE);
+  pl_ui_next_plan_draw ();
+  g_autofree guchar *full = pl_ui_widget_pixels (GTK_WIDGET (pl_ui_plan_view ()), &w2, &h2);
+  pl_plan_view_set_caching (pl_ui_plan_view (), TRUE);
+  pl_ui_next_plan_draw ();
   g_assert_cmpint (w, ==, w2);
   g_assert_cmpint (h, ==, h2);
   const int tolerance = 6;
@@ -95,7 +58,7 @@ static guint
 a_hidden_door (void)
 {
   const PlScene *s = pl_ui_scene ();
-  const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
+  const PlPlanFrame *f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   g_assert_nonnull (f);
   for (guint i = 0; i < s->portals.n; i++)
     {
@@ -114,10 +77,10 @@ a_hidden_door (void)
 static void
 test_plan_startup (void)
 {
-  pl_ui_iterate_until (ready, NULL, 60, "the department and its plan");
-  next_plan_draw ();
+  pl_ui_wait_for_plan ();
+  pl_ui_next_plan_draw ();
   guint lower, upper;
-  pl_plan_view_get_cache_builds (plan (), &lower, &upper);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower, &upper);
   g_assert_cmpuint (lower, >=, 1);
   g_assert_cmpuint (upper, >=, 1);
 }
@@ -126,12 +89,12 @@ test_plan_startup (void)
 static void
 test_redraw_keeps_layers (void)
 {
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
   guint lower, upper, lower2, upper2;
-  pl_plan_view_get_cache_builds (plan (), &lower, &upper);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower, &upper);
   for (int k = 0; k < 3; k++)
-    next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), &lower2, &upper2);
+    pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower2, &upper2);
   g_assert_cmpuint (lower2, ==, lower);
   g_assert_cmpuint (upper2, ==, upper);
 }
@@ -147,22 +110,22 @@ test_same_as_full_paint (void)
 static void
 test_door_toggle (void)
 {
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
   guint door = a_hidden_door ();
   gboolean was_open = pl_ui_scene ()->openings.v[door].open;
   guint upper, upper2;
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper);
   pl_ui_activate ("win.toggle-door", g_variant_new_uint32 (door));
   g_assert_true (pl_ui_scene ()->openings.v[door].open != was_open);
-  next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper2);
+  pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper2);
   g_assert_cmpuint (upper2, >, upper);
   assert_cache_matches_full_paint ("door toggled");
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper);
   pl_ui_activate ("win.undo", NULL);
   g_assert_true (pl_ui_scene ()->openings.v[door].open == was_open);
-  next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper2);
+  pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper2);
   g_assert_cmpuint (upper2, >, upper);
   assert_cache_matches_full_paint ("door back");
 }
@@ -173,7 +136,7 @@ static void
 test_move_object (void)
 {
   const PlScene *s = pl_ui_scene ();
-  guint storey = pl_plan_view_get_storey (plan ());
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
   gint object = -1;
   PlObjectList deps = { 0 };
   for (guint i = 0; i < s->objects.n && object < 0; i++)
@@ -184,9 +147,9 @@ test_move_object (void)
     }
   PL_ARRAY_CLEAR (deps);
   g_assert_cmpint (object, >=, 0);
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
   guint upper, upper2;
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper);
   PlVec3 from = s->objects.v[object].position;
   /* A short step within its room, tried in the four directions. */
   const double step[4][2] = { { 0.3, 0 }, { -0.3, 0 }, { 0, 0.3 }, { 0, -0.3 } };
@@ -199,12 +162,12 @@ test_move_object (void)
       moved = fabs (at->x - from.x) > 1e-6 || fabs (at->y - from.y) > 1e-6;
     }
   g_assert_true (moved);
-  next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper2);
+  pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper2);
   g_assert_cmpuint (upper2, >, upper);
   assert_cache_matches_full_paint ("furniture moved");
   pl_ui_activate ("win.undo", NULL);
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
 }
 
 /* Another storey repaints both layers. */
@@ -217,18 +180,18 @@ test_storey (void)
       g_test_skip ("the scene has one storey");
       return;
     }
-  guint storey = pl_plan_view_get_storey (plan ());
-  next_plan_draw ();
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
+  pl_ui_next_plan_draw ();
   guint lower, upper, lower2, upper2;
-  pl_plan_view_get_cache_builds (plan (), &lower, &upper);
-  pl_plan_view_set_storey (plan (), storey == 0 ? 1 : 0);
-  next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), &lower2, &upper2);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower, &upper);
+  pl_plan_view_set_storey (pl_ui_plan_view (), storey == 0 ? 1 : 0);
+  pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower2, &upper2);
   g_assert_cmpuint (lower2, >, lower);
   g_assert_cmpuint (upper2, >, upper);
   assert_cache_matches_full_paint ("other storey");
-  pl_plan_view_set_storey (plan (), storey);
-  next_plan_draw ();
+  pl_plan_view_set_storey (pl_ui_plan_view (), storey);
+  pl_ui_next_plan_draw ();
 }
 
 /* Selecting furniture repaints the upper layer (the selection is drawn in
@@ -237,39 +200,39 @@ static void
 test_selection (void)
 {
   const PlScene *s = pl_ui_scene ();
-  guint storey = pl_plan_view_get_storey (plan ());
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
   gint object = -1;
   for (guint i = 0; i < s->objects.n && object < 0; i++)
     if (s->objects.v[i].storey == storey && (gint) i != pl_document_get_selected (pl_ui_document ()))
       object = (gint) i;
   g_assert_cmpint (object, >=, 0);
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
   guint upper, upper2;
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper);
   pl_document_set_selected (pl_ui_document (), object);
-  next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), NULL, &upper2);
+  pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), NULL, &upper2);
   g_assert_cmpuint (upper2, >, upper);
   assert_cache_matches_full_paint ("selection");
   pl_document_set_selected (pl_ui_document (), -1);
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
 }
 
 /* Zooming repaints both layers at the new scale. */
 static void
 test_zoom (void)
 {
-  next_plan_draw ();
+  pl_ui_next_plan_draw ();
   guint lower, upper, lower2, upper2;
-  pl_plan_view_get_cache_builds (plan (), &lower, &upper);
-  gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.zoom-in", NULL);
-  next_plan_draw ();
-  pl_plan_view_get_cache_builds (plan (), &lower2, &upper2);
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower, &upper);
+  gtk_widget_activate_action (GTK_WIDGET (pl_ui_plan_view ()), "plan.zoom-in", NULL);
+  pl_ui_next_plan_draw ();
+  pl_plan_view_get_cache_builds (pl_ui_plan_view (), &lower2, &upper2);
   g_assert_cmpuint (lower2, >, lower);
   g_assert_cmpuint (upper2, >, upper);
   assert_cache_matches_full_paint ("zoomed in");
-  gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.fit", NULL);
-  next_plan_draw ();
+  gtk_widget_activate_action (GTK_WIDGET (pl_ui_plan_view ()), "plan.fit", NULL);
+  pl_ui_next_plan_draw ();
 }
 
 static GtkPaned *
@@ -298,9 +261,6 @@ plan_width_is (gpointer data)
   return gtk_paned_get_position (main_paned ()) == GPOINTER_TO_INT (data);
 }
 
-/* A window too narrow for the plan's width makes the divider move, but
- * the setting keeps the user's width, and the plan takes it again when the
- * window is wide enough; a width the user sets is stored at once. */
 static gboolean
 window_width_at_least (gpointer data)
 {
@@ -308,6 +268,9 @@ window_width_at_least (gpointer data)
   return gtk_widget_get_width (GTK_WIDGET (pl_ui_window ())) >= w->width;
 }
 
+/* A window too narrow for the plan's width makes the divider move, but
+ * the setting keeps the user's width, and the plan takes it again when the
+ * window is wide enough; a width the user sets is stored at once. */
 static void
 test_plan_width_kept_when_clamped (void)
 {
@@ -359,11 +322,10 @@ test_idle_draws_nothing (void)
   pl_ui_next_gl_frame ();
   pl_ui_settle (1.0);
   guint frames = pl_gl_view_get_frame_count (pl_ui_gl_view ());
-  PlPlanView *plan = PL_PLAN_VIEW (pl_ui_slot_child ("plan_view_slot"));
-  guint plans = pl_plan_view_get_draw_count (plan);
+  guint plans = pl_plan_view_get_draw_count (pl_ui_plan_view ());
   pl_ui_settle (1.0);
   g_assert_cmpuint (pl_gl_view_get_frame_count (pl_ui_gl_view ()), ==, frames);
-  g_assert_cmpuint (pl_plan_view_get_draw_count (plan), ==, plans);
+  g_assert_cmpuint (pl_plan_view_get_draw_count (pl_ui_plan_view ()), ==, plans);
 }
 
 /* The frame read back for a window drawn with cairo is the frame the GL
@@ -376,10 +338,10 @@ test_view_read_back (void)
   PlGlView *view = pl_ui_gl_view ();
   pl_ui_next_gl_frame ();
   int w, h, w2, h2;
-  g_autofree guchar *shown = widget_pixels (GTK_WIDGET (view), &w, &h);
+  g_autofree guchar *shown = pl_ui_widget_pixels (GTK_WIDGET (view), &w, &h);
   pl_gl_view_set_read_back (view, FALSE);
   pl_ui_next_gl_frame ();
-  g_autofree guchar *own = widget_pixels (GTK_WIDGET (view), &w2, &h2);
+  g_autofree guchar *own = pl_ui_widget_pixels (GTK_WIDGET (view), &w2, &h2);
   pl_gl_view_set_read_back (view, TRUE);
   pl_ui_next_gl_frame ();
   g_assert_cmpint (w, ==, w2);

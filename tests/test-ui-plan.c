@@ -11,6 +11,7 @@
 #include <gtk/gtk.h>
 
 #include "ui-harness.h"
+#include "test-util.h"
 #include "pl-plan-view.h"
 #include "pl-stats-panel.h"
 #include "pl-teaching-panel.h"
@@ -18,42 +19,18 @@
 #include "pl-placement.h"
 #include "pl-edit-opening.h"
 
-static PlPlanView *plan (void) { return PL_PLAN_VIEW (pl_ui_slot_child ("plan_view_slot")); }
 static PlStatsPanel *stats (void) { return PL_STATS_PANEL (pl_ui_slot_child ("stats_slot")); }
 static PlTeachingPanel *teaching (void) { return PL_TEACHING_PANEL (pl_ui_slot_child ("teaching_slot")); }
-
-static gboolean
-plan_draws_reach (gpointer data)
-{
-  return pl_plan_view_get_draw_count (plan ()) >= GPOINTER_TO_UINT (data);
-}
-
-/* Waits until the plan view has drawn again. */
-static void
-next_plan_draw (void)
-{
-  guint target = pl_plan_view_get_draw_count (plan ()) + 1;
-  gtk_widget_queue_draw (GTK_WIDGET (plan ()));
-  pl_ui_iterate_until (plan_draws_reach, GUINT_TO_POINTER (target), 20, "the plan to draw");
-}
-
-static gboolean
-ready (gpointer data)
-{
-  return pl_ui_scene () != NULL && pl_gl_view_get_frame_count (pl_ui_gl_view ()) > 0 &&
-         pl_plan_view_get_draw_count (plan ()) > 0 &&
-         gtk_widget_get_width (GTK_WIDGET (plan ())) > 100;
-}
 
 /* The plan view comes up beside the 3D view and shows the viewer's cell as
  * drawn. */
 static void
 test_startup (void)
 {
-  pl_ui_iterate_until (ready, NULL, 60, "the department and its plan");
-  next_plan_draw ();
+  pl_ui_wait_for_plan ();
+  pl_ui_next_plan_draw ();
   double us;
-  const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), &us);
+  const PlPlanFrame *f = pl_plan_view_get_last_frame (pl_ui_plan_view (), &us);
   g_assert_nonnull (f);
   g_assert_nonnull (f->view);
   g_assert_nonnull (f->set);
@@ -62,8 +39,8 @@ test_startup (void)
   guint n = pl_scene_locate (pl_ui_scene (), f->view->storey, pl_vec2 (f->view->eye.x, f->view->eye.y), cells, 8);
   g_assert_cmpuint (n, >, 0);
   g_assert_cmpint (pl_plan_cell_mark (f, cells[0]), ==, PL_PLAN_MARK_VISIBLE);
-  g_test_message ("plan of %d×%d drawn in %.0f µs", gtk_widget_get_width (GTK_WIDGET (plan ())),
-                  gtk_widget_get_height (GTK_WIDGET (plan ())), us);
+  g_test_message ("plan of %d×%d drawn in %.0f µs", gtk_widget_get_width (GTK_WIDGET (pl_ui_plan_view ())),
+                  gtk_widget_get_height (GTK_WIDGET (pl_ui_plan_view ())), us);
 }
 
 /* What the widget shows is the painter's drawing of its last frame: away
@@ -72,18 +49,16 @@ test_startup (void)
 static void
 test_pixels (void)
 {
-  next_plan_draw ();
-  GtkWidget *w = GTK_WIDGET (plan ());
-  g_autoptr (GdkTexture) tex = pl_ui_snapshot_widget (w);
-  int tw = gdk_texture_get_width (tex), th = gdk_texture_get_height (tex);
-  g_autofree guchar *px = g_malloc ((gsize) tw * th * 4);
-  gdk_texture_download (tex, px, (gsize) tw * 4);
+  pl_ui_next_plan_draw ();
+  GtkWidget *w = GTK_WIDGET (pl_ui_plan_view ());
+  int tw, th;
+  g_autofree guchar *px = pl_ui_widget_pixels (w, &tw, &th);
 
-  const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
+  const PlPlanFrame *f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   cairo_surface_t *img = cairo_image_surface_create (CAIRO_FORMAT_ARGB32, tw, th);
   cairo_t *cr = cairo_create (img);
   g_autoptr (PlPlanPainter) painter = pl_plan_painter_new ();
-  pl_plan_painter_draw (painter, cr, pl_plan_view_get_transform (plan ()), f);
+  pl_plan_painter_draw (painter, cr, pl_plan_view_get_transform (pl_ui_plan_view ()), f);
   cairo_destroy (cr);
   cairo_surface_flush (img);
   const guchar *ref = cairo_image_surface_get_data (img);
@@ -108,13 +83,13 @@ test_pixels (void)
 static void
 test_live (void)
 {
-  next_plan_draw ();
-  guint before = pl_plan_view_get_draw_count (plan ());
+  pl_ui_next_plan_draw ();
+  guint before = pl_plan_view_get_draw_count (pl_ui_plan_view ());
   g_assert_true (pl_gl_view_walk (pl_ui_gl_view (), 0.3, 0) || pl_gl_view_walk (pl_ui_gl_view (), -0.3, 0));
-  pl_ui_iterate_until (plan_draws_reach, GUINT_TO_POINTER (before + 1), 10, "the plan to follow the viewer");
+  pl_ui_wait_plan_draws (before + 1, 10, "the plan to follow the viewer");
   PlView v;
   pl_gl_view_get_view (pl_ui_gl_view (), &v);
-  const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
+  const PlPlanFrame *f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   g_assert_cmpfloat_with_epsilon (f->view->eye.x, v.eye.x, 1e-9);
   g_assert_cmpfloat_with_epsilon (f->view->eye.y, v.eye.y, 1e-9);
 }
@@ -130,15 +105,15 @@ pvs_ready (gpointer data)
 static void
 test_overlay (void)
 {
-  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.overlay", "s", "pvs"));
-  g_assert_cmpint (pl_plan_view_get_overlay (plan ()), ==, PL_PLAN_OVERLAY_PVS);
+  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (pl_ui_plan_view ()), "plan.overlay", "s", "pvs"));
+  g_assert_cmpint (pl_plan_view_get_overlay (pl_ui_plan_view ()), ==, PL_PLAN_OVERLAY_PVS);
   pl_ui_iterate_until (pvs_ready, NULL, 120, "the PVS");
   /* Look back down the length of the building so the frustum leaves part of the PVS out. */
   PlView v;
   pl_gl_view_get_view (pl_ui_gl_view (), &v);
   pl_gl_view_set_camera (pl_ui_gl_view (), v.eye, v.yaw + G_PI, 0);
-  next_plan_draw ();
-  const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
+  pl_ui_next_plan_draw ();
+  const PlPlanFrame *f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   g_assert_cmpint (f->overlay, ==, PL_PLAN_OVERLAY_PVS);
   g_assert_cmpint (f->set->method, ==, PL_CULL_PVS_VFC);
   g_assert_nonnull (f->pvs_cells);
@@ -149,9 +124,9 @@ test_overlay (void)
                   marks[PL_PLAN_MARK_PVS], marks[PL_PLAN_MARK_CULLED]);
   g_assert_cmpuint (marks[PL_PLAN_MARK_VISIBLE], >, 0);
   g_assert_cmpuint (marks[PL_PLAN_MARK_PVS] + marks[PL_PLAN_MARK_CULLED], >, 0);
-  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.overlay", "s", "dv"));
-  next_plan_draw ();
-  f = pl_plan_view_get_last_frame (plan (), NULL);
+  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (pl_ui_plan_view ()), "plan.overlay", "s", "dv"));
+  pl_ui_next_plan_draw ();
+  f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   g_assert_cmpint (f->overlay, ==, PL_PLAN_OVERLAY_DV);
   g_assert_cmpint (f->set->method, ==, PL_CULL_DV_OBJECT);
 }
@@ -160,15 +135,15 @@ test_overlay (void)
 static void
 test_zoom (void)
 {
-  GtkWidget *w = GTK_WIDGET (plan ());
-  const PlPlanTransform *t = pl_plan_view_get_transform (plan ());
+  GtkWidget *w = GTK_WIDGET (pl_ui_plan_view ());
+  const PlPlanTransform *t = pl_plan_view_get_transform (pl_ui_plan_view ());
   double fitted = t->scale;
   g_assert_true (gtk_widget_activate_action (w, "plan.zoom-in", NULL));
   g_assert_cmpfloat (t->scale, >, fitted * 1.2);
   g_assert_true (gtk_widget_activate_action (w, "plan.fit", NULL));
   g_assert_cmpfloat_with_epsilon (t->scale, fitted, fitted * 1e-9);
   PlBox2 box, shown;
-  pl_plan_storey_bounds (pl_ui_scene (), pl_plan_view_get_storey (plan ()), &box);
+  pl_plan_storey_bounds (pl_ui_scene (), pl_plan_view_get_storey (pl_ui_plan_view ()), &box);
   pl_plan_transform_world_box (t, &shown);
   g_assert_cmpfloat (shown.min.x, <=, box.min.x);
   g_assert_cmpfloat (shown.max.x, >=, box.max.x);
@@ -182,13 +157,13 @@ test_zoom (void)
 static PlVec2
 screen_of (PlVec2 world)
 {
-  return pl_plan_transform_to_screen (pl_plan_view_get_transform (plan ()), world);
+  return pl_plan_transform_to_screen (pl_plan_view_get_transform (pl_ui_plan_view ()), world);
 }
 
 static gboolean
 inside_plan (PlVec2 s)
 {
-  GtkWidget *w = GTK_WIDGET (plan ());
+  GtkWidget *w = GTK_WIDGET (pl_ui_plan_view ());
   return s.x > 10 && s.y > 60 && s.x < gtk_widget_get_width (w) - 10 && s.y < gtk_widget_get_height (w) - 50;
 }
 
@@ -198,19 +173,19 @@ inside_plan (PlVec2 s)
 static void
 zoom_on (PlVec2 p, double px)
 {
-  PlPlanView *pv = plan ();
+  PlPlanView *pv = pl_ui_plan_view ();
   g_assert_true (gtk_widget_activate_action (GTK_WIDGET (pv), "plan.fit", NULL));
   const PlPlanTransform *t = pl_plan_view_get_transform (pv);
   PlVec2 s = screen_of (p);
   g_assert_true (inside_plan (s));
   double cx = gtk_widget_get_width (GTK_WIDGET (pv)) / 2.0, cy = gtk_widget_get_height (GTK_WIDGET (pv)) / 2.0;
-  pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x, s.y);
+  pl_ui_pointer_to (GTK_WIDGET (pl_ui_plan_view ()), s.x, s.y);
   pl_ui_settle (0.05);
   pl_ui_button (2, TRUE);
   pl_ui_settle (0.05);
   for (int i = 1; i <= 8; i++)
     {
-      pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x + (cx - s.x) * i / 8, s.y + (cy - s.y) * i / 8);
+      pl_ui_pointer_to (GTK_WIDGET (pl_ui_plan_view ()), s.x + (cx - s.x) * i / 8, s.y + (cy - s.y) * i / 8);
       pl_ui_settle (0.02);
     }
   pl_ui_button (2, FALSE);
@@ -229,7 +204,7 @@ static void
 test_click_door (void)
 {
   PL_UI_REQUIRE_INPUT ();
-  guint storey = pl_plan_view_get_storey (plan ());
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
   gint door = -1;
   PlVec2 a, b;
   for (guint o = 0; o < pl_ui_scene ()->openings.n && door < 0; o++)
@@ -244,7 +219,7 @@ test_click_door (void)
   g_assert_true (inside_plan (s));
   gboolean was_open = pl_ui_scene ()->openings.v[door].open;
   guint depth = pl_document_can_undo (pl_ui_document ());
-  pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x, s.y);
+  pl_ui_pointer_to (GTK_WIDGET (pl_ui_plan_view ()), s.x, s.y);
   pl_ui_settle (0.05);
   pl_ui_click (1, 1);
   pl_ui_wait_opening ((guint) door, !was_open, 10, "the click to toggle the door");
@@ -298,7 +273,7 @@ static void
 test_drag_object (void)
 {
   PL_UI_REQUIRE_INPUT ();
-  guint storey = pl_plan_view_get_storey (plan ());
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
   gint object = free_standing_object (storey);
   g_assert_cmpint (object, >=, 0);
   PlVec3 start = pl_ui_scene ()->objects.v[object].position;
@@ -306,14 +281,14 @@ test_drag_object (void)
   zoom_on (c, 60);
   gboolean could_undo = pl_document_can_undo (pl_ui_document ());
   PlVec2 s = screen_of (c);
-  double step = 0.5 * pl_plan_view_get_transform (plan ())->scale / 10;
-  pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x, s.y);
+  double step = 0.5 * pl_plan_view_get_transform (pl_ui_plan_view ())->scale / 10;
+  pl_ui_pointer_to (GTK_WIDGET (pl_ui_plan_view ()), s.x, s.y);
   pl_ui_settle (0.05);
   pl_ui_button (1, TRUE);
   pl_ui_settle (0.05);
   for (int i = 1; i <= 10; i++)
     {
-      pl_ui_pointer_to (GTK_WIDGET (plan ()), s.x + step * i, s.y);
+      pl_ui_pointer_to (GTK_WIDGET (pl_ui_plan_view ()), s.x + step * i, s.y);
       pl_ui_settle (0.03);
     }
   pl_ui_button (1, FALSE);
@@ -337,7 +312,7 @@ test_cut_door (void)
 {
   PL_UI_REQUIRE_INPUT ();
   PlScene *s = pl_ui_scene ();
-  guint storey = pl_plan_view_get_storey (plan ());
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
   PlOpeningSpec spec;
   pl_opening_spec_init (&spec, PL_OPENING_DOOR);
   PlVec2 where = { 0, 0 };
@@ -360,7 +335,7 @@ test_cut_door (void)
   guint openings = s->openings.n, portals = s->portals.n;
   pl_ui_activate ("win.tool", g_variant_new_string ("door"));
   PlVec2 p = screen_of (where);
-  pl_ui_pointer_to (GTK_WIDGET (plan ()), p.x, p.y);
+  pl_ui_pointer_to (GTK_WIDGET (pl_ui_plan_view ()), p.x, p.y);
   pl_ui_settle (0.05);
   pl_ui_click (1, 1);
   pl_ui_settle (0.3);
@@ -369,7 +344,7 @@ test_cut_door (void)
   g_assert_cmpuint (pl_ui_scene ()->portals.n, ==, portals + 1);
   pl_ui_activate ("win.undo", NULL);
   g_assert_cmpuint (pl_ui_scene ()->openings.n, ==, openings);
-  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.fit", NULL));
+  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (pl_ui_plan_view ()), "plan.fit", NULL));
 }
 
 /* R turns the selection and Delete deletes it, with the plan focused. */
@@ -377,13 +352,13 @@ static void
 test_keys (void)
 {
   PL_UI_REQUIRE_INPUT ();
-  guint storey = pl_plan_view_get_storey (plan ());
+  guint storey = pl_plan_view_get_storey (pl_ui_plan_view ());
   gint object = free_standing_object (storey);
   g_assert_cmpint (object, >=, 0);
   guint n = pl_ui_scene ()->objects.n;
   double yaw = pl_ui_scene ()->objects.v[object].yaw;
   pl_document_set_selected (pl_ui_document (), object);
-  gtk_widget_grab_focus (GTK_WIDGET (plan ()));
+  gtk_widget_grab_focus (GTK_WIDGET (pl_ui_plan_view ()));
   pl_ui_settle (0.05);
   pl_ui_key_tap (GDK_KEY_r);
   pl_ui_settle (0.2);
@@ -395,7 +370,7 @@ test_keys (void)
   pl_ui_activate ("win.undo", NULL);
   g_assert_cmpuint (pl_ui_scene ()->objects.n, ==, n);
   g_assert_cmpfloat (pl_ui_scene ()->objects.v[object].yaw, ==, yaw);
-  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (plan ()), "plan.fit", NULL));
+  g_assert_true (gtk_widget_activate_action (GTK_WIDGET (pl_ui_plan_view ()), "plan.fit", NULL));
 }
 #endif
 
@@ -415,8 +390,8 @@ test_teaching (void)
   pl_ui_activate ("win.trace-next", NULL);
   pl_ui_activate ("win.trace-next", NULL);
   g_assert_cmpint (pl_teaching_panel_get_step (teaching ()), ==, 2);
-  next_plan_draw ();
-  const PlPlanFrame *f = pl_plan_view_get_last_frame (plan (), NULL);
+  pl_ui_next_plan_draw ();
+  const PlPlanFrame *f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   g_assert_true (f->trace == trace);
   g_assert_cmpint (f->highlight_step, ==, 2);
   const char *text = pl_teaching_panel_get_description (teaching ());
@@ -439,8 +414,8 @@ test_teaching (void)
   pl_ui_activate ("win.undo", NULL);
   pl_ui_activate ("win.trace-release", NULL);
   g_assert_null (pl_teaching_panel_get_trace (teaching ()));
-  next_plan_draw ();
-  f = pl_plan_view_get_last_frame (plan (), NULL);
+  pl_ui_next_plan_draw ();
+  f = pl_plan_view_get_last_frame (pl_ui_plan_view (), NULL);
   g_assert_cmpint (f->highlight_step, ==, -1);
   g_assert_false (g_action_group_get_action_enabled (G_ACTION_GROUP (pl_ui_window ()), "trace-next"));
 }
@@ -449,15 +424,6 @@ static gboolean
 recorded (gpointer data)
 {
   return pl_stats_log_length (pl_stats_panel_get_recording (stats ())) >= GPOINTER_TO_UINT (data);
-}
-
-static guint
-count_lines (const char *text)
-{
-  guint n = 0;
-  for (const char *p = text; *p; p++)
-    n += *p == '\n';
-  return n;
 }
 
 /* Both columns describe the frame the 3D view drew; playing the tour
@@ -506,7 +472,7 @@ test_stats (void)
   g_autofree char *csv = NULL;
   g_assert_true (g_file_get_contents (path, &csv, NULL, NULL));
   g_assert_true (g_str_has_prefix (csv, pl_stats_log_csv_header ()));
-  g_assert_cmpuint (count_lines (csv), ==, n + 1);
+  g_assert_cmpuint (test_util_count_lines (csv), ==, n + 1);
   pl_gl_view_reset_camera (pl_ui_gl_view ());
 }
 
@@ -514,8 +480,8 @@ test_stats (void)
 static void
 test_screenshot (void)
 {
-  next_plan_draw ();
-  g_autofree char *path = pl_ui_save_screenshot (GTK_WIDGET (plan ()), "portolan-plan.png");
+  pl_ui_next_plan_draw ();
+  g_autofree char *path = pl_ui_save_screenshot (GTK_WIDGET (pl_ui_plan_view ()), "portolan-plan.png");
   g_test_message ("plan screenshot: %s", path);
 }
 

@@ -199,6 +199,48 @@ pl_ui_activate (const char *action, GVariant *param)
   g_assert_true (gtk_widget_activate_action_variant (GTK_WIDGET (harness.window), action, param));
 }
 
+/* ---- the plan view ---- */
+
+PlPlanView *
+pl_ui_plan_view (void)
+{
+  return PL_PLAN_VIEW (pl_ui_slot_child ("plan_view_slot"));
+}
+
+static gboolean
+plan_ready (gpointer data)
+{
+  (void) data;
+  return started (NULL) && pl_plan_view_get_draw_count (pl_ui_plan_view ()) > 0 &&
+         gtk_widget_get_width (GTK_WIDGET (pl_ui_plan_view ())) > 100;
+}
+
+void
+pl_ui_wait_for_plan (void)
+{
+  pl_ui_iterate_until (plan_ready, NULL, 60, "the department and its plan");
+}
+
+static gboolean
+plan_draws_reach (gpointer data)
+{
+  return pl_plan_view_get_draw_count (pl_ui_plan_view ()) >= GPOINTER_TO_UINT (data);
+}
+
+void
+pl_ui_wait_plan_draws (guint count, double seconds, const char *what)
+{
+  pl_ui_iterate_until (plan_draws_reach, GUINT_TO_POINTER (count), seconds, what);
+}
+
+void
+pl_ui_next_plan_draw (void)
+{
+  guint target = pl_plan_view_get_draw_count (pl_ui_plan_view ()) + 1;
+  gtk_widget_queue_draw (GTK_WIDGET (pl_ui_plan_view ()));
+  pl_ui_wait_plan_draws (target, 20, "the plan to draw");
+}
+
 /* ---- widgets ---- */
 
 GtkWidget *
@@ -241,17 +283,25 @@ pl_ui_snapshot_widget (GtkWidget *widget)
   return texture;
 }
 
+guchar *
+pl_ui_widget_pixels (GtkWidget *widget, int *width, int *height)
+{
+  g_autoptr (GdkTexture) tex = pl_ui_snapshot_widget (widget);
+  *width = gdk_texture_get_width (tex);
+  *height = gdk_texture_get_height (tex);
+  guchar *px = g_malloc ((gsize) *width * *height * 4);
+  gdk_texture_download (tex, px, (gsize) *width * 4);
+  return px;
+}
+
 double
 pl_ui_drawn_fraction (GtkWidget *widget, const float background[3], int tolerance)
 {
-  g_autoptr (GdkTexture) tex = pl_ui_snapshot_widget (widget);
-  int w = gdk_texture_get_width (tex), h = gdk_texture_get_height (tex);
+  int w, h;
+  g_autofree guchar *px = pl_ui_widget_pixels (widget, &w, &h);
   g_assert_cmpint (w, >, 0);
   g_assert_cmpint (h, >, 0);
-  g_autofree guchar *px = g_malloc ((gsize) w * h * 4);
-  gdk_texture_download (tex, px, (gsize) w * 4);
-  /* gdk_texture_download() gives native-endian ARGB32: B, G, R, A bytes on
-   * the little-endian machines we run on. */
+  /* Pixels are B, G, R, A bytes (pl_ui_widget_pixels()). */
   int bg[3] = { (int) lround (background[2] * 255), (int) lround (background[1] * 255),
                 (int) lround (background[0] * 255) };
   guint64 drawn = 0;

@@ -2,8 +2,9 @@
 /* ui-harness.h: what every UI test program needs to run the application
  * under a display (Xvfb in build-aux/test) and drive it as a user would:
  * private XDG folders, start-up and tear-down of one application and its
- * window, waiting on the main loop, activating actions, snapshots of a
- * widget as pixels, and real pointer and key input through XTest.
+ * window, waiting on the main loop and on the plan view's frames,
+ * activating actions, snapshots of a widget as pixels, and real pointer and
+ * key input through XTest.
  *
  * Link it with `ui_harness_dep` (tests/meson.build); that dependency
  * carries the UI library, libXtst and PL_HAVE_XTEST when they are found.
@@ -31,6 +32,7 @@
 #include "pl-window.h"
 #include "pl-gl-view.h"
 #include "pl-document.h"
+#include "pl-plan-view.h"
 
 G_BEGIN_DECLS
 
@@ -106,6 +108,29 @@ void            pl_ui_wait_opening        (guint opening, gboolean open, double 
  * no such action is reachable from the window. */
 void            pl_ui_activate            (const char *action, GVariant *param);
 
+/* ---- the plan view ----
+ * The plan view (slot "plan_view_slot") counts the frames it draws
+ * (pl_plan_view_get_draw_count()); these wait on that count, so a test sees
+ * the plan as drawn after its last change, not a frame still queued. */
+
+/* The plan view of the window; the test fails if its slot is empty. */
+PlPlanView     *pl_ui_plan_view           (void);
+
+/* Waits (60 s at most) for what pl_ui_wait_for_startup() waits for and
+ * also until the plan view has drawn a frame and is wider than 100 px: the
+ * state a test of the plan starts from. */
+void            pl_ui_wait_for_plan       (void);
+
+/* Waits (`seconds` at most) until the plan view's draw count is at least
+ * `count`: the effect of a change that redraws the plan by itself (the
+ * viewer moving). On time-out the test fails with "timed out waiting for
+ * <what>". */
+void            pl_ui_wait_plan_draws     (guint count, double seconds, const char *what);
+
+/* Queues a redraw of the plan view and waits (20 s at most) until its draw
+ * count has passed the count at the call. */
+void            pl_ui_next_plan_draw      (void);
+
 /* ---- widgets ---- */
 
 /* The first child of the window's slot `slot` (pl_window_get_slot()), the
@@ -122,6 +147,13 @@ GtkWidget      *pl_ui_find_widget         (GtkWidget *root, GType type);
  * new texture, as the compositor would see it (GL areas included). The
  * widget must be mapped and allocated. Free with g_object_unref(). */
 GdkTexture     *pl_ui_snapshot_widget     (GtkWidget *widget);
+
+/* `widget`'s pixels as pl_ui_snapshot_widget() renders them, downloaded
+ * tightly packed (stride 4 × width) in gdk_texture_download()'s format:
+ * native-endian premultiplied ARGB32, i.e. B, G, R, A bytes on the
+ * little-endian machines we run on. Sets *width and *height (neither may
+ * be NULL) to the picture's size. Free with g_free(). */
+guchar         *pl_ui_widget_pixels       (GtkWidget *widget, int *width, int *height);
 
 /* The share (0..1) of `widget`'s pixels whose colour differs from
  * `background` (RGB, 0..1) by more than `tolerance` (the sum of the three
