@@ -13,7 +13,7 @@ core_sources += files('pl-mesh-sweep.c', 'pl-furniture.c', 'pl-furniture-office.
 # scene I/O and validation
 core_sources += files('pl-scene-io.c', 'pl-json-read.c', 'pl-scene-write.c', 'pl-scene-validate.c', 'pl-json-locate.c')
 # model building
-core_sources += files('pl-model.c', 'pl-model-walls.c')
+core_sources += files('pl-model.c', 'pl-model-walls.c', 'pl-model-grid.c', 'pl-model-doors.c')
 # generators
 core_sources += files('pl-generate.c', 'pl-generate-plan.c', 'pl-generate-department.c', 'pl-generate-grid.c', 'pl-generate-furnish.c', 'pl-generate-recipes.c', 'pl-tour.c', 'pl-scene-index.c')
 # culling

@@ -78,4 +78,11 @@ double _pl_model_cell_top     (const PlScene *s, const PlCell *cell);
 void  _pl_model_clip_to_cell  (PlModelBuilder *b, const PlVec3 *p, guint n, PlVec3 normal,
                                const guint8 rgba[4], guint cell);
 
+/* Appends to `m` the leaf of door `opening` posed by its open state
+ * (pl-model-doors.c); the triangle and vertex counts depend only on the
+ * opening being a door on a wall, never on its state, so a swung door is
+ * updated in place. Returns FALSE, appending nothing, for windows and
+ * openings on no wall. */
+gboolean _pl_model_add_door_leaf (PlMesh *m, const PlScene *s, guint opening);
+
 G_END_DECLS
