@@ -343,7 +343,7 @@ test_face_on_boundary (void)
   g_autoptr (PlScene) s = new_scene ();
   add_rect (s, 0, 0, 0, 4, 4);
   add_rect (s, 0, 4, 0, 8, 4);
-  /* A stub wall in room A ending on the open boundary x = 4: its end cap
+  /* A short wall in room A ending on the open boundary x = 4: its end cap
    * lies in the plane x = 4 and faces +x, into room B. */
   pl_scene_add_wall (s, 0, pl_vec2 (2, 2), pl_vec2 (4, 2), WALL_T, STOREY_H);
   pl_scene_add_portal (s, PL_PORTAL_OPEN, 0, 1, pl_vec2 (4, 0), pl_vec2 (4, 4), -1);
@@ -353,7 +353,7 @@ test_face_on_boundary (void)
 
   g_assert_cmpuint (count_facing (m, 1, pl_vec3 (1, 0, 0)), ==, 2);
   g_assert_cmpuint (count_facing (m, 0, pl_vec3 (1, 0, 0)), ==, 0);
-  /* The stub's far cap (x = 2, facing -x) and both long faces stay in A. */
+  /* The short wall's far cap (x = 2, facing -x) and both long faces stay in A. */
   g_assert_cmpuint (count_facing (m, 0, pl_vec3 (-1, 0, 0)), ==, 2);
   g_assert_cmpuint (count_facing (m, 0, pl_vec3 (0, 1, 0)), ==, 2);
   g_assert_cmpuint (count_facing (m, 0, pl_vec3 (0, -1, 0)), ==, 2);

@@ -32,7 +32,7 @@ window_is (gpointer data)
   return w > 0 && w - want[0] == h - want[1] && ABS (w - want[0]) <= 16;
 }
 
-/* No value of the statistics table is the placeholder any more. */
+/* No value of the statistics table still shows the empty mark "—". */
 static gboolean
 stats_filled (gpointer data)
 {
@@ -192,13 +192,13 @@ test_shortcuts_window (void)
   g_assert_cmpuint (pl_ui_gtk_warnings (), ==, warnings);
 
   guint n = 0, gestures = 0;
-  GList *todo = g_list_prepend (NULL, shortcuts);
-  while (todo)
+  GList *pending = g_list_prepend (NULL, shortcuts);
+  while (pending)
     {
-      GtkWidget *w = todo->data;
-      todo = g_list_delete_link (todo, todo);
+      GtkWidget *w = pending->data;
+      pending = g_list_delete_link (pending, pending);
       for (GtkWidget *c = gtk_widget_get_first_child (w); c; c = gtk_widget_get_next_sibling (c))
-        todo = g_list_prepend (todo, c);
+        pending = g_list_prepend (pending, c);
       if (!GTK_IS_SHORTCUTS_SHORTCUT (w))
         continue;
       GtkShortcutType type;
@@ -241,19 +241,19 @@ static GtkWidget *
 nth_dropdown (GtkWidget *root, guint n)
 {
   guint seen = 0;
-  GList *todo = g_list_prepend (NULL, root);
+  GList *pending = g_list_prepend (NULL, root);
   GtkWidget *found = NULL;
-  while (todo != NULL && found == NULL)
+  while (pending != NULL && found == NULL)
     {
-      GtkWidget *w = todo->data;
-      todo = g_list_delete_link (todo, todo);
+      GtkWidget *w = pending->data;
+      pending = g_list_delete_link (pending, pending);
       if (GTK_IS_DROP_DOWN (w) && seen++ == n)
         found = w;
       /* Depth first in order: push the children last-first. */
       for (GtkWidget *c = gtk_widget_get_last_child (w); c; c = gtk_widget_get_prev_sibling (c))
-        todo = g_list_prepend (todo, c);
+        pending = g_list_prepend (pending, c);
     }
-  g_list_free (todo);
+  g_list_free (pending);
   return found;
 }
 
